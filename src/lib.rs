@@ -1,0 +1,13 @@
+//! phugoid — aircraft flight dynamics from the command line.
+//!
+//! Data flows one way: [`aircraft`] (TOML schema, units, validation) → [`atmosphere`] →
+//! [`aero`] (non-dimensional derivative model) → [`linear`] (dimensional and
+//! non-dimensional state-space models, Durham ch. 8 and app. A/B) → analyses →
+//! [`report`] (table/CSV/JSON renderers) → `cli`. Analyses never print; the CLI never computes.
+
+pub mod aero;
+pub mod aircraft;
+pub mod atmosphere;
+pub mod linear;
+pub mod report;
+pub mod units;

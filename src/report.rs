@@ -1,0 +1,181 @@
+//! Renderers: human tables (comfy-table), CSV (one flat table with unit-suffixed column
+//! names) and JSON (serde). Analyses build [`DataTable`]s or serializable structs; this
+//! module only formats them. Output is deterministic: no timestamps, fixed ordering.
+
+use comfy_table::{Cell, CellAlignment, ContentArrangement, Table, presets};
+use serde::Serialize;
+
+/// Output format selected with `--format`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Aligned tables for people at a terminal.
+    Table,
+    /// Comma-separated values, one header row, for spreadsheets and scripts.
+    Csv,
+    /// JSON document, for scripts.
+    Json,
+}
+
+/// One cell of a [`DataTable`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Value {
+    /// A number, printed with 4 significant figures in tables and full precision in CSV.
+    Number(f64),
+    /// Text.
+    Text(String),
+    /// No value (printed empty).
+    Empty,
+}
+
+impl From<f64> for Value {
+    fn from(x: f64) -> Self {
+        Value::Number(x)
+    }
+}
+
+impl From<&str> for Value {
+    fn from(s: &str) -> Self {
+        Value::Text(s.to_string())
+    }
+}
+
+impl From<String> for Value {
+    fn from(s: String) -> Self {
+        Value::Text(s)
+    }
+}
+
+/// A titled table with named columns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DataTable {
+    /// Title printed above the table in `table` format.
+    pub title: String,
+    /// Column names (for CSV, stable names with units: `wn_rad_s`).
+    pub columns: Vec<String>,
+    /// Rows, each as long as `columns`.
+    pub rows: Vec<Vec<Value>>,
+}
+
+impl DataTable {
+    /// An empty table with the given title and columns.
+    pub fn new(title: impl Into<String>, columns: &[&str]) -> Self {
+        DataTable {
+            title: title.into(),
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows: Vec::new(),
+        }
+    }
+}
+
+/// Format a number for people: 4 significant figures, scientific notation outside
+/// 1e-3 ≤ |x| < 1e5, exact zero as `0`.
+pub fn format_number(x: f64) -> String {
+    if x == 0.0 {
+        return "0".to_string();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let ax = x.abs();
+    if (1e-3..1e5).contains(&ax) {
+        let digits = (3 - ax.log10().floor() as i32).max(0) as usize;
+        format!("{x:.digits$}")
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// Format a number for machines: the shortest representation that round-trips.
+pub fn format_number_exact(x: f64) -> String {
+    if x == 0.0 {
+        // Avoid "-0" in CSV output.
+        "0".to_string()
+    } else {
+        format!("{x}")
+    }
+}
+
+fn cell_text(v: &Value, exact: bool) -> String {
+    match v {
+        Value::Number(x) if exact => format_number_exact(*x),
+        Value::Number(x) => format_number(*x),
+        Value::Text(s) => s.clone(),
+        Value::Empty => String::new(),
+    }
+}
+
+/// Render tables for a terminal, each preceded by its title.
+pub fn render_tables(tables: &[DataTable]) -> String {
+    let mut out = String::new();
+    for (i, t) in tables.iter().enumerate() {
+        if i > 0 {
+            out.push('\n');
+        }
+        if !t.title.is_empty() {
+            out.push_str(&t.title);
+            out.push('\n');
+        }
+        let mut table = Table::new();
+        table
+            .load_preset(presets::UTF8_FULL_CONDENSED)
+            .set_content_arrangement(ContentArrangement::Disabled)
+            .set_header(t.columns.iter().map(Cell::new));
+        for row in &t.rows {
+            table.add_row(row.iter().map(|v| {
+                let cell = Cell::new(cell_text(v, false));
+                match v {
+                    Value::Number(_) => cell.set_alignment(CellAlignment::Right),
+                    _ => cell,
+                }
+            }));
+        }
+        out.push_str(&table.to_string());
+        out.push('\n');
+    }
+    out
+}
+
+/// Render one table as CSV (header row, then data; numbers at full precision).
+pub fn render_csv(table: &DataTable) -> Result<String, csv::Error> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(&table.columns)?;
+    for row in &table.rows {
+        w.write_record(row.iter().map(|v| cell_text(v, true)))?;
+    }
+    let bytes = w.into_inner().map_err(|e| e.into_error())?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// Render any serializable result as pretty JSON with a trailing newline.
+pub fn render_json<T: Serialize>(value: &T) -> Result<String, serde_json::Error> {
+    let mut s = serde_json::to_string_pretty(value)?;
+    s.push('\n');
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_have_four_significant_figures() {
+        assert_eq!(format_number(-0.0151634), "-0.01516");
+        assert_eq!(format_number(-32.174), "-32.17");
+        assert_eq!(format_number(20.502), "20.50");
+        assert_eq!(format_number(-3.1623e-4), "-3.162e-4");
+        assert_eq!(format_number(123456.0), "1.235e5");
+        assert_eq!(format_number(0.0), "0");
+    }
+
+    #[test]
+    fn csv_has_header_and_exact_numbers() {
+        let mut t = DataTable::new("x", &["name", "value_rad_s"]);
+        t.rows.push(vec!["a".into(), 0.1.into()]);
+        t.rows.push(vec!["b".into(), (-0.0).into()]);
+        assert_eq!(
+            render_csv(&t).unwrap(),
+            "name,value_rad_s\na,0.1\nb,0\n".to_string()
+        );
+    }
+}

@@ -1,0 +1,1 @@
+//! Unit systems and conversions. Everything is converted once, on load, to SI.
