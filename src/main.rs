@@ -1,1 +1,7 @@
-fn main() {}
+//! The `phugoid` command-line tool; see `phugoid --help`.
+
+mod cli;
+
+fn main() {
+    std::process::exit(cli::run());
+}

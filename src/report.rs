@@ -118,7 +118,7 @@ pub fn render_tables(tables: &[DataTable]) -> String {
         }
         let mut table = Table::new();
         table
-            .load_preset(presets::UTF8_FULL_CONDENSED)
+            .load_style(presets::UTF8_FULL_CONDENSED)
             .set_content_arrangement(ContentArrangement::Disabled)
             .set_header(t.columns.iter().map(Cell::new));
         for row in &t.rows {
@@ -177,5 +177,111 @@ mod tests {
             render_csv(&t).unwrap(),
             "name,value_rad_s\na,0.1\nb,0\n".to_string()
         );
+    }
+}
+
+/// Tables of a state-space model for a terminal: A then B, rows and columns labelled
+/// `name (unit)`.
+pub fn state_space_tables(ss: &crate::linear::StateSpace, heading: &str) -> Vec<DataTable> {
+    let time = if ss.time_unit == "s" {
+        "d/dt".to_string()
+    } else {
+        format!("d/d{}", ss.time_unit)
+    };
+    let matrix_table =
+        |title: String, m: &nalgebra::DMatrix<f64>, cols: &[crate::linear::Signal]| {
+            let mut columns = vec![time.clone()];
+            columns.extend(cols.iter().map(|c| c.label()));
+            let mut t = DataTable {
+                title,
+                columns,
+                rows: Vec::new(),
+            };
+            for (i, s) in ss.states.iter().enumerate() {
+                let mut row = vec![Value::Text(s.label())];
+                row.extend((0..m.ncols()).map(|j| Value::Number(m[(i, j)])));
+                t.rows.push(row);
+            }
+            t
+        };
+    vec![
+        matrix_table(
+            format!("{heading}: A ({} model)", ss.name),
+            &ss.a,
+            &ss.states,
+        ),
+        matrix_table(
+            format!("{heading}: B ({} model)", ss.name),
+            &ss.b,
+            &ss.inputs,
+        ),
+    ]
+}
+
+/// Column names of [`state_space_csv`], documented in docs/output.md.
+pub const STATE_SPACE_CSV_COLUMNS: [&str; 8] = [
+    "model",
+    "matrix",
+    "row",
+    "row_unit",
+    "column",
+    "column_unit",
+    "time_unit",
+    "value",
+];
+
+/// All matrices of several models as one long CSV table: one row per matrix entry.
+pub fn state_space_csv(models: &[crate::linear::StateSpace]) -> DataTable {
+    let mut t = DataTable::new("", &STATE_SPACE_CSV_COLUMNS);
+    for ss in models {
+        for (matrix, m, cols) in [("A", &ss.a, &ss.states), ("B", &ss.b, &ss.inputs)] {
+            for (i, r) in ss.states.iter().enumerate() {
+                for (j, c) in cols.iter().enumerate() {
+                    t.rows.push(vec![
+                        ss.name.as_str().into(),
+                        matrix.into(),
+                        r.name.as_str().into(),
+                        r.unit.as_str().into(),
+                        c.name.as_str().into(),
+                        c.unit.as_str().into(),
+                        ss.time_unit.as_str().into(),
+                        Value::Number(m[(i, j)]),
+                    ]);
+                }
+            }
+        }
+    }
+    t
+}
+
+/// JSON shape of one state-space model (docs/output.md).
+#[derive(Debug, Serialize)]
+pub struct StateSpaceJson<'a> {
+    pub name: &'a str,
+    pub time_unit: &'a str,
+    pub states: &'a [crate::linear::Signal],
+    pub inputs: &'a [crate::linear::Signal],
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+}
+
+impl<'a> StateSpaceJson<'a> {
+    /// Row-major view of a model.
+    pub fn new(ss: &'a crate::linear::StateSpace) -> Self {
+        let rows = |m: &nalgebra::DMatrix<f64>| {
+            (0..m.nrows())
+                .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+                .collect()
+        };
+        StateSpaceJson {
+            name: &ss.name,
+            time_unit: &ss.time_unit,
+            states: &ss.states,
+            inputs: &ss.inputs,
+            a: rows(&ss.a),
+            b: rows(&ss.b),
+        }
     }
 }

@@ -1,1 +1,110 @@
-//! Unit systems and conversions. Everything is converted once, on load, to SI.
+//! Unit systems and conversions. Aircraft files declare `imperial` (lbf, slug, ft, ft/s,
+//! slug·ft², as in Durham) or `si` (N, kg, m, m/s, kg·m²); everything is converted once, on
+//! load, to SI, and converted back only when output is rendered (`--units`).
+
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity g₀ (m/s²), as in the U.S. Standard Atmosphere 1976.
+pub const G0: f64 = 9.80665;
+/// International foot (m).
+pub const FOOT: f64 = 0.3048;
+/// Pound-force (N).
+pub const POUND_FORCE: f64 = 4.448_221_615_260_5;
+/// Slug (kg) = 1 lbf·s²/ft.
+pub const SLUG: f64 = POUND_FORCE / FOOT;
+
+/// A declared system of units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum UnitSystem {
+    /// lbf, slug, ft, ft/s, slug·ft² (Durham's examples).
+    Imperial,
+    /// N, kg, m, m/s, kg·m².
+    Si,
+}
+
+/// A physical dimension appearing in aircraft files and model outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dimension {
+    Length,
+    Area,
+    Speed,
+    Acceleration,
+    Mass,
+    Force,
+    Inertia,
+    Density,
+}
+
+impl UnitSystem {
+    /// Factor that converts a value in this system to SI (multiply).
+    pub fn to_si(self, dim: Dimension) -> f64 {
+        match self {
+            UnitSystem::Si => 1.0,
+            UnitSystem::Imperial => match dim {
+                Dimension::Length | Dimension::Speed | Dimension::Acceleration => FOOT,
+                Dimension::Area => FOOT * FOOT,
+                Dimension::Mass => SLUG,
+                Dimension::Force => POUND_FORCE,
+                Dimension::Inertia => SLUG * FOOT * FOOT,
+                Dimension::Density => SLUG / (FOOT * FOOT * FOOT),
+            },
+        }
+    }
+
+    /// Convert a value in this system to SI.
+    pub fn value_to_si(self, value: f64, dim: Dimension) -> f64 {
+        value * self.to_si(dim)
+    }
+
+    /// Convert an SI value to this system.
+    pub fn value_from_si(self, value_si: f64, dim: Dimension) -> f64 {
+        value_si / self.to_si(dim)
+    }
+
+    /// Unit symbol of a dimension in this system.
+    pub fn symbol(self, dim: Dimension) -> &'static str {
+        match (self, dim) {
+            (UnitSystem::Si, Dimension::Length) => "m",
+            (UnitSystem::Si, Dimension::Area) => "m^2",
+            (UnitSystem::Si, Dimension::Speed) => "m/s",
+            (UnitSystem::Si, Dimension::Acceleration) => "m/s^2",
+            (UnitSystem::Si, Dimension::Mass) => "kg",
+            (UnitSystem::Si, Dimension::Force) => "N",
+            (UnitSystem::Si, Dimension::Inertia) => "kg*m^2",
+            (UnitSystem::Si, Dimension::Density) => "kg/m^3",
+            (UnitSystem::Imperial, Dimension::Length) => "ft",
+            (UnitSystem::Imperial, Dimension::Area) => "ft^2",
+            (UnitSystem::Imperial, Dimension::Speed) => "ft/s",
+            (UnitSystem::Imperial, Dimension::Acceleration) => "ft/s^2",
+            (UnitSystem::Imperial, Dimension::Mass) => "slug",
+            (UnitSystem::Imperial, Dimension::Force) => "lbf",
+            (UnitSystem::Imperial, Dimension::Inertia) => "slug*ft^2",
+            (UnitSystem::Imperial, Dimension::Density) => "slug/ft^3",
+        }
+    }
+
+    /// Name as written in aircraft files.
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitSystem::Imperial => "imperial",
+            UnitSystem::Si => "si",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slug_is_lbf_s2_per_ft() {
+        // NIST SP 811: 1 slug = 14.593 90 kg; 1 slug·ft² = 1.355 818 kg·m².
+        assert!((SLUG - 14.593_90).abs() < 5e-6);
+        assert!((UnitSystem::Imperial.to_si(Dimension::Inertia) - 1.355_818).abs() < 5e-7);
+        // 1 slug/ft³ = 515.3788 kg/m³ (NIST SP 811).
+        assert!((UnitSystem::Imperial.to_si(Dimension::Density) - 515.3788).abs() < 5e-5);
+        // g0 in ft/s²: 32.174 (Durham's `gee`).
+        assert!((G0 / FOOT - 32.174).abs() < 5e-4);
+    }
+}

@@ -5,10 +5,12 @@ mod derivative_model;
 mod transform;
 
 pub use derivative_model::{
-    DimensionalDerivatives, LinearModels, dimensional_derivatives, linearize,
+    DimensionalDerivatives, LinearModels, LinearizeError, dimensional_derivatives, linearize,
     nondimensional_models,
 };
-pub use transform::{StateSet, to_alpha_beta_states, to_body_axes};
+pub use transform::{
+    StateSet, convert_units, nondimensionalize, to_alpha_beta_states, to_body_axes,
+};
 
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -166,4 +168,116 @@ impl StateSpace {
             time_unit: self.time_unit.clone(),
         }
     }
+}
+
+/// Which form of Durham's linear equations to produce.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Form {
+    /// Dimensional equations 8.11–8.12 (time in seconds).
+    Dimensional,
+    /// Non-dimensional equations 8.13–8.14 (time t̂ = t/(c̄/2V)); stability axes only.
+    Nondimensional,
+}
+
+/// How to present the linear models of an aircraft.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModelOptions {
+    pub states: StateSet,
+    pub axes: crate::aircraft::Axes,
+    pub form: Form,
+    /// Output unit system; `None` keeps the aircraft file's.
+    pub units: Option<crate::units::UnitSystem>,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        ModelOptions {
+            states: StateSet::AlphaBeta,
+            axes: crate::aircraft::Axes::Stability,
+            form: Form::Dimensional,
+            units: None,
+        }
+    }
+}
+
+/// Linear models of an aircraft, with notes on options that did not apply.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PreparedModels {
+    pub models: Vec<StateSpace>,
+    /// Options that were ignored or adjusted, for the user's information.
+    pub notes: Vec<String>,
+}
+
+/// The linear models of an aircraft as requested: linearized (derivative models) or as
+/// given (state-space files), in the requested states, axes, form and units.
+pub fn prepare_models(
+    aircraft: &crate::aircraft::Aircraft,
+    opts: &ModelOptions,
+) -> Result<PreparedModels, LinearizeError> {
+    use crate::aircraft::{Axes, Model};
+    let units = opts.units.unwrap_or(aircraft.units);
+    let mut notes = Vec::new();
+    let models = match &aircraft.model {
+        Model::StateSpace(models) => {
+            if opts.axes != Axes::Stability
+                || opts.form != Form::Dimensional
+                || opts.states != StateSet::AlphaBeta
+            {
+                notes.push(
+                    "state-space models are shown as given: --states, --axes and --form \
+                     apply to derivative models only"
+                        .to_string(),
+                );
+            }
+            models.iter().map(|m| convert_units(m, units)).collect()
+        }
+        Model::Derivatives(ac) => {
+            let r = &ac.reference;
+            let models = match opts.form {
+                Form::Nondimensional => {
+                    if opts.axes == Axes::Body {
+                        notes.push(
+                            "Durham's non-dimensional equations are in stability axes; \
+                             --axes body was not applied"
+                                .to_string(),
+                        );
+                    }
+                    if opts.states == StateSet::Velocity {
+                        notes.push(
+                            "the non-dimensional states are (Vhat, alpha, qhat, theta) and \
+                             (beta, phat, rhat, phi); --states velocity was not applied"
+                                .to_string(),
+                        );
+                    }
+                    nondimensional_models(ac)?
+                }
+                Form::Dimensional => {
+                    let mut m = linearize(ac)?;
+                    let alpha_axes = match opts.axes {
+                        Axes::Stability => 0.0,
+                        Axes::Body => {
+                            if r.alpha_body_rad == 0.0 {
+                                notes.push(
+                                    "reference.alpha_deg is 0: body axes coincide with \
+                                     stability axes"
+                                        .to_string(),
+                                );
+                            }
+                            m = to_body_axes(&m, r.alpha_body_rad, r.gamma_rad);
+                            r.alpha_body_rad
+                        }
+                    };
+                    if opts.states == StateSet::AlphaBeta {
+                        m = to_alpha_beta_states(&m, r.airspeed_m_s, alpha_axes);
+                    }
+                    m
+                }
+            };
+            vec![
+                convert_units(&models.longitudinal, units),
+                convert_units(&models.lateral, units),
+            ]
+        }
+    };
+    Ok(PreparedModels { models, notes })
 }

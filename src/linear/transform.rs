@@ -1,1 +1,155 @@
+//! State transformations of linear models: stability ↔ body axes (Durham §3.3, eq. 3.10),
+//! velocity components ↔ aerodynamic angles (Durham app. A), dimensional ↔ non-dimensional
+//! (Durham §8.7, app. B), and output units.
 
+use nalgebra::DMatrix;
+
+use super::{LinearModels, Signal, StateSpace};
+use crate::units::{FOOT, UnitSystem};
+
+/// Which state variables a model uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum StateSet {
+    /// (u, w, q, θ) and (v, p, r, φ): the form in which Durham derives eqs. 8.11–8.12.
+    Velocity,
+    /// (u, α, q, θ) and (β, p, r, φ): Durham app. A's transformed states, used in ch. 10.
+    AlphaBeta,
+}
+
+fn block_diag_transform(n: usize, blocks: &[(usize, usize, [[f64; 2]; 2])]) -> DMatrix<f64> {
+    let mut t = DMatrix::identity(n, n);
+    for &(i, j, m) in blocks {
+        t[(i, i)] = m[0][0];
+        t[(i, j)] = m[0][1];
+        t[(j, i)] = m[1][0];
+        t[(j, j)] = m[1][1];
+    }
+    t
+}
+
+/// Express stability-axis models (velocity state set) in body axes, the body x-axis lying
+/// `alpha_body` (rad) above the stability x-axis, at reference flight-path angle `gamma`.
+///
+/// u_b = u_s cos α − w_s sin α, w_b = u_s sin α + w_s cos α; p_b, r_b likewise; q, θ, v
+/// unchanged; and the bank-angle perturbation, linearized from the 3-2-1 Euler angles at
+/// θ_b = γ + α, is φ_b = φ_s cos γ / cos θ_b (so that φ̇_b = p_b + r_b tan θ_b, eq. 8.12d in
+/// body axes). A_b = T A_s T⁻¹, B_b = T B_s (Durham eq. 3.10).
+pub fn to_body_axes(models: &LinearModels, alpha_body: f64, gamma: f64) -> LinearModels {
+    let (s, c) = alpha_body.sin_cos();
+    let rot = [[c, -s], [s, c]];
+    let rot_inv = [[c, s], [-s, c]];
+    let long_t = block_diag_transform(4, &[(0, 1, rot)]);
+    let long_t_inv = block_diag_transform(4, &[(0, 1, rot_inv)]);
+    let bank = gamma.cos() / (gamma + alpha_body).cos();
+    let mut lat_t = block_diag_transform(4, &[(1, 2, rot)]);
+    lat_t[(3, 3)] = bank;
+    let mut lat_t_inv = block_diag_transform(4, &[(1, 2, rot_inv)]);
+    lat_t_inv[(3, 3)] = 1.0 / bank;
+    LinearModels {
+        longitudinal: models.longitudinal.transformed(
+            &long_t,
+            &long_t_inv,
+            models.longitudinal.states.clone(),
+        ),
+        lateral: models
+            .lateral
+            .transformed(&lat_t, &lat_t_inv, models.lateral.states.clone()),
+    }
+}
+
+/// Replace w by α and v by β (Durham app. A): with reference body-axis velocity
+/// (u₀, 0, w₀) = V(cos α₀, 0, sin α₀), Δα = (u₀Δw − w₀Δu)/V² and Δβ = Δv/V. In stability
+/// axes (α₀ = 0) this is Durham's α = w/V, β = v/V.
+pub fn to_alpha_beta_states(models: &LinearModels, airspeed: f64, alpha_ref: f64) -> LinearModels {
+    let (u0, w0) = (airspeed * alpha_ref.cos(), airspeed * alpha_ref.sin());
+    let v2 = airspeed * airspeed;
+    let long_t = block_diag_transform(4, &[(0, 1, [[1.0, 0.0], [-w0 / v2, u0 / v2]])]);
+    let long_t_inv = block_diag_transform(4, &[(0, 1, [[1.0, 0.0], [w0 / u0, v2 / u0]])]);
+    let mut lat_t = DMatrix::identity(4, 4);
+    lat_t[(0, 0)] = 1.0 / airspeed;
+    let mut lat_t_inv = DMatrix::identity(4, 4);
+    lat_t_inv[(0, 0)] = airspeed;
+    let mut long_states = models.longitudinal.states.clone();
+    long_states[1] = Signal::new("alpha", "rad");
+    let mut lat_states = models.lateral.states.clone();
+    lat_states[0] = Signal::new("beta", "rad");
+    LinearModels {
+        longitudinal: models
+            .longitudinal
+            .transformed(&long_t, &long_t_inv, long_states),
+        lateral: models.lateral.transformed(&lat_t, &lat_t_inv, lat_states),
+    }
+}
+
+/// Non-dimensionalize dimensional stability-axis models in the (u, α, q, θ)/(β, p, r, φ)
+/// states: x̂ = S x with V̂ = u/V, q̂ = qc̄/2V, p̂ = pb/2V, r̂ = rb/2V, and time
+/// t̂ = t/(c̄/2V), so Â = (c̄/2V) S A S⁻¹ and B̂ = (c̄/2V) S B (Durham §8.7.1, app. B).
+pub fn nondimensionalize(
+    models: &LinearModels,
+    airspeed: f64,
+    chord: f64,
+    span: f64,
+) -> LinearModels {
+    let tau = chord / (2.0 * airspeed);
+    let scale = |ss: &StateSpace, diag: [f64; 4], names: [(&str, &str); 4]| {
+        let t = DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&diag));
+        let t_inv = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+            4,
+            diag.iter().map(|x| 1.0 / x),
+        ));
+        let mut out = ss.transformed(
+            &t,
+            &t_inv,
+            names.iter().map(|(n, u)| Signal::new(n, u)).collect(),
+        );
+        out.a *= tau;
+        out.b *= tau;
+        out.time_unit = "t_hat".to_string();
+        out
+    };
+    let half_b = span / (2.0 * airspeed);
+    LinearModels {
+        longitudinal: scale(
+            &models.longitudinal,
+            [1.0 / airspeed, 1.0, tau, 1.0],
+            [
+                ("Vhat", "1"),
+                ("alpha", "rad"),
+                ("qhat", "1"),
+                ("theta", "rad"),
+            ],
+        ),
+        lateral: scale(
+            &models.lateral,
+            [1.0, half_b, half_b, 1.0],
+            [
+                ("beta", "rad"),
+                ("phat", "1"),
+                ("rhat", "1"),
+                ("phi", "rad"),
+            ],
+        ),
+    }
+}
+
+/// Express a model's length-bearing states in the given unit system, by their unit labels
+/// (`m/s` ↔ `ft/s`, `m` ↔ `ft`); other states are unchanged.
+pub fn convert_units(ss: &StateSpace, units: UnitSystem) -> StateSpace {
+    let n = ss.n_states();
+    let mut t = DMatrix::identity(n, n);
+    let mut t_inv = DMatrix::identity(n, n);
+    let mut states = ss.states.clone();
+    for (i, s) in states.iter_mut().enumerate() {
+        let (factor, unit) = match (units, s.unit.as_str()) {
+            (UnitSystem::Imperial, "m/s") => (1.0 / FOOT, "ft/s"),
+            (UnitSystem::Imperial, "m") => (1.0 / FOOT, "ft"),
+            (UnitSystem::Si, "ft/s") => (FOOT, "m/s"),
+            (UnitSystem::Si, "ft") => (FOOT, "m"),
+            _ => continue,
+        };
+        t[(i, i)] = factor;
+        t_inv[(i, i)] = 1.0 / factor;
+        s.unit = unit.to_string();
+    }
+    ss.transformed(&t, &t_inv, states)
+}

@@ -1,0 +1,211 @@
+//! The aircraft file as written (TOML), before unit conversion and validation.
+//! Every key is documented in docs/aircraft-format.md; unknown keys are rejected.
+
+use serde::Deserialize;
+
+use crate::units::UnitSystem;
+
+/// Top level of an aircraft file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileSchema {
+    pub name: String,
+    #[serde(default)]
+    pub description: Option<String>,
+    #[serde(default)]
+    pub source: Option<String>,
+    pub units: UnitSystem,
+    #[serde(default)]
+    pub axes: Option<Axes>,
+    #[serde(default)]
+    pub mass: Option<MassSchema>,
+    #[serde(default)]
+    pub geometry: Option<GeometrySchema>,
+    #[serde(default)]
+    pub reference: Option<ReferenceSchema>,
+    #[serde(default)]
+    pub derivatives: Option<DerivativesSchema>,
+    #[serde(default)]
+    pub propulsion: Option<PropulsionSchema>,
+    #[serde(default)]
+    pub controls: Option<ControlsSchema>,
+    #[serde(default)]
+    pub state_space: Option<std::collections::BTreeMap<String, StateSpaceSchema>>,
+}
+
+/// Axis system of the inertias and lateral-directional moment derivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Axes {
+    /// Stability axes: x along the projection of the reference velocity (Durham §2.2).
+    Stability,
+    /// Body axes fixed to the airframe; `reference.alpha_deg` relates them to stability axes.
+    Body,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MassSchema {
+    #[serde(default)]
+    pub weight: Option<f64>,
+    #[serde(default)]
+    pub mass: Option<f64>,
+    pub ixx: f64,
+    pub iyy: f64,
+    pub izz: f64,
+    #[serde(default)]
+    pub ixz: f64,
+    #[serde(default)]
+    pub ixy: f64,
+    #[serde(default)]
+    pub iyz: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeometrySchema {
+    pub wing_area: f64,
+    pub span: f64,
+    pub chord: f64,
+    #[serde(default)]
+    pub thrust_angle_deg: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceSchema {
+    pub altitude: f64,
+    #[serde(default)]
+    pub mach: Option<f64>,
+    #[serde(default)]
+    pub airspeed: Option<f64>,
+    #[serde(default)]
+    pub gamma_deg: f64,
+    #[serde(rename = "CL")]
+    pub cl: f64,
+    #[serde(rename = "CD")]
+    pub cd: f64,
+    #[serde(default)]
+    pub alpha_deg: f64,
+}
+
+/// C_T_V: a number, or the name of a thrust law.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum ThrustLawSchema {
+    Value(f64),
+    Named(String),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DerivativesSchema {
+    #[serde(rename = "CL_alpha")]
+    pub cl_alpha: f64,
+    #[serde(rename = "CD_alpha", default)]
+    pub cd_alpha: f64,
+    #[serde(rename = "Cm_alpha")]
+    pub cm_alpha: f64,
+    #[serde(rename = "CL_alpha_dot", default)]
+    pub cl_alpha_dot: f64,
+    #[serde(rename = "Cm_alpha_dot", default)]
+    pub cm_alpha_dot: f64,
+    #[serde(rename = "CL_q", default)]
+    pub cl_q: f64,
+    #[serde(rename = "Cm_q")]
+    pub cm_q: f64,
+    #[serde(rename = "CL_M", default)]
+    pub cl_mach: f64,
+    #[serde(rename = "CD_M", default)]
+    pub cd_mach: f64,
+    #[serde(rename = "Cm_M", default)]
+    pub cm_mach: f64,
+    #[serde(rename = "CL_dm", alias = "CL_de", default)]
+    pub cl_dm: f64,
+    #[serde(rename = "CD_dm", alias = "CD_de", default)]
+    pub cd_dm: f64,
+    #[serde(rename = "Cm_dm", alias = "Cm_de", default)]
+    pub cm_dm: f64,
+    #[serde(rename = "CT_V", default)]
+    pub ct_v: Option<ThrustLawSchema>,
+    #[serde(rename = "CT_dT", default)]
+    pub ct_dt: Option<f64>,
+    #[serde(rename = "CY_beta")]
+    pub cy_beta: f64,
+    #[serde(rename = "Cl_beta")]
+    pub c_roll_beta: f64,
+    #[serde(rename = "Cn_beta")]
+    pub cn_beta: f64,
+    #[serde(rename = "Cl_p")]
+    pub c_roll_p: f64,
+    #[serde(rename = "Cn_p", default)]
+    pub cn_p: f64,
+    #[serde(rename = "CY_p", default)]
+    pub cy_p: f64,
+    #[serde(rename = "Cl_r", default)]
+    pub c_roll_r: f64,
+    #[serde(rename = "Cn_r")]
+    pub cn_r: f64,
+    #[serde(rename = "CY_r", default)]
+    pub cy_r: f64,
+    #[serde(rename = "Cl_dl", alias = "Cl_da", default)]
+    pub c_roll_dl: f64,
+    #[serde(rename = "Cn_dl", alias = "Cn_da", default)]
+    pub cn_dl: f64,
+    #[serde(rename = "CY_dl", alias = "CY_da", default)]
+    pub cy_dl: f64,
+    #[serde(rename = "Cl_dn", alias = "Cl_dr", default)]
+    pub c_roll_dn: f64,
+    #[serde(rename = "Cn_dn", alias = "Cn_dr", default)]
+    pub cn_dn: f64,
+    #[serde(rename = "CY_dn", alias = "CY_dr", default)]
+    pub cy_dn: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PropulsionSchema {
+    #[serde(default)]
+    pub max_thrust: Option<f64>,
+}
+
+/// The four control roles of Durham's linear model, each optional.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlsSchema {
+    #[serde(default)]
+    pub thrust: Option<ControlSchema>,
+    #[serde(default)]
+    pub pitch: Option<ControlSchema>,
+    #[serde(default)]
+    pub roll: Option<ControlSchema>,
+    #[serde(default)]
+    pub yaw: Option<ControlSchema>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlSchema {
+    pub name: String,
+    #[serde(default)]
+    pub positive: Option<String>,
+    #[serde(default)]
+    pub min: Option<f64>,
+    #[serde(default)]
+    pub max: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StateSpaceSchema {
+    pub states: Vec<String>,
+    pub state_units: Vec<String>,
+    pub inputs: Vec<String>,
+    pub input_units: Vec<String>,
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+    #[serde(default)]
+    pub time_unit: Option<String>,
+}
