@@ -198,10 +198,16 @@ fn linearize(args: &LinearizeArgs) -> Result<String, Failure> {
         Format::Table => {
             let heading = flight_condition_line(&aircraft, units);
             let mut out = String::new();
+            let description = match aircraft.model {
+                Model::StateSpace(_) => "as given".to_string(),
+                Model::Derivatives(_) => {
+                    format!("{form}, {:?} axes", args.model.axes).to_lowercase()
+                }
+            };
             for ss in &models {
                 out.push_str(&report::render_tables(&report::state_space_tables(
                     ss,
-                    &format!("{form}, {:?} axes", args.model.axes).to_lowercase(),
+                    &description,
                 )));
                 out.push('\n');
             }

@@ -231,7 +231,7 @@ impl<'a> Context<'a> {
         if let Some(rest) = msg.strip_prefix("unknown field `") {
             let (word, expected) = rest.split_once('`').unwrap_or((rest, ""));
             let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-            let table = self.table_name_at(span.clone());
+            let table = self.table_name_at(span.clone(), false);
             let mut diag = Diagnostic::at(
                 self.path,
                 self.text,
@@ -246,7 +246,7 @@ impl<'a> Context<'a> {
         }
         if let Some(rest) = msg.strip_prefix("missing field `") {
             let word = rest.split('`').next().unwrap_or(rest);
-            let table = self.table_name_at(span.clone());
+            let table = self.table_name_at(span.clone(), true);
             return LoadError::Invalid(Box::new(
                 Diagnostic::at(
                     self.path,
@@ -273,21 +273,49 @@ impl<'a> Context<'a> {
             }
             return LoadError::Invalid(Box::new(diag));
         }
+        let msg = msg
+            .replace("expected f64", "expected a number")
+            .replace("expected a sequence", "expected an array");
         self.error(span, msg)
     }
 
-    /// The `[table]` whose body contains byte offset `span.start`, for messages.
-    fn table_name_at(&self, span: Option<Range<usize>>) -> String {
+    /// The `[table]` a key at `span` belongs to, for messages. A key that is itself a table
+    /// header (`[masses]`) belongs to the header's parent; with `header_is_table`, an error
+    /// pointing at a header (a missing key) is about that table.
+    fn table_name_at(&self, span: Option<Range<usize>>, header_is_table: bool) -> String {
         let Some(span) = span else {
             return "the top level".to_string();
         };
-        let before = &self.text[..span.start.min(self.text.len())];
-        before
+        let start = span.start.min(self.text.len());
+        let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = self.text[start..]
+            .find('\n')
+            .map_or(self.text.len(), |i| start + i);
+        let line = self.text[line_start..line_end].trim();
+        let header_name = |l: &str| {
+            l.trim_start_matches('[')
+                .split(']')
+                .next()
+                .unwrap_or("")
+                .trim()
+                .to_string()
+        };
+        if line.starts_with('[') {
+            let name = header_name(line);
+            if header_is_table {
+                return format!("[{name}]");
+            }
+            return match name.rsplit_once('.') {
+                Some((parent, _)) => format!("[{parent}]"),
+                None => "the top level".to_string(),
+            };
+        }
+        self.text[..line_start]
             .lines()
             .rev()
             .map(str::trim)
             .find(|l| l.starts_with('['))
-            .map(|l| l.trim_end_matches(|c: char| c != ']').to_string())
+            .map(|l| format!("[{}]", header_name(l)))
             .unwrap_or_else(|| "the top level".to_string())
     }
 
@@ -484,7 +512,22 @@ impl<'a> Context<'a> {
                 format!("reference altitude: {e}"),
             )
         })?;
-        let a = atm.speed_of_sound_m_s;
+        // Optional overrides of the standard atmosphere, e.g. to reproduce a published
+        // example computed with a rounded table value.
+        let density_kg_m3 = match r.density {
+            Some(rho) => units.value_to_si(
+                self.positive(&["reference", "density"], rho, "air density")?,
+                Dimension::Density,
+            ),
+            None => atm.density_kg_m3,
+        };
+        let a = match r.speed_of_sound {
+            Some(a) => units.value_to_si(
+                self.positive(&["reference", "speed_of_sound"], a, "speed of sound")?,
+                Dimension::Speed,
+            ),
+            None => atm.speed_of_sound_m_s,
+        };
         let (mach, airspeed_m_s) = match (r.mach, r.airspeed) {
             (Some(mach), None) => {
                 let mach = self.positive(&["reference", "mach"], mach, "Mach number")?;
@@ -530,7 +573,7 @@ impl<'a> Context<'a> {
             altitude_m,
             mach,
             airspeed_m_s,
-            density_kg_m3: atm.density_kg_m3,
+            density_kg_m3,
             speed_of_sound_m_s: a,
             gamma_rad: gamma.to_radians(),
             cl,

@@ -87,6 +87,10 @@ pub struct ReferenceSchema {
     pub cd: f64,
     #[serde(default)]
     pub alpha_deg: f64,
+    #[serde(default)]
+    pub density: Option<f64>,
+    #[serde(default)]
+    pub speed_of_sound: Option<f64>,
 }
 
 /// C_T_V: a number, or the name of a thrust law.

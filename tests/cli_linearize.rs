@@ -1,0 +1,160 @@
+//! `phugoid linearize` end to end: table, CSV and JSON shapes (docs/output.md).
+
+mod common;
+
+use assert_cmd::Command;
+use common::{assert_printed, repo_path};
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::cargo_bin("phugoid")
+        .unwrap()
+        .current_dir(repo_path(""))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn table_output_shows_labelled_matrices() {
+    let (code, out, err) = run(&["linearize", "aircraft/a4-skyhawk.toml"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "no diagnostics for the bundled A-4: {err}");
+    assert!(
+        out.starts_with("A-4 Skyhawk: Mach 0.400, h = 0 ft, V = 446.6 ft/s"),
+        "{out}"
+    );
+    for fragment in [
+        "dimensional, stability axes: A (longitudinal model)",
+        "alpha (rad)",
+        "u (ft/s)",
+        "throttle (1)",
+        "elevator (rad)",
+        "-0.8770",
+        "-32.17",
+        "dimensional, stability axes: B (lateral model)",
+        "17.44",
+    ] {
+        assert!(out.contains(fragment), "missing {fragment:?} in\n{out}");
+    }
+}
+
+#[test]
+fn csv_has_one_row_per_entry_with_documented_columns() {
+    let (code, out, _) = run(&["linearize", "aircraft/a4-skyhawk.toml", "--format", "csv"]);
+    assert_eq!(code, 0);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("model,matrix,row,row_unit,column,column_unit,time_unit,value")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    // 16 + 8 entries per model, two models.
+    assert_eq!(rows.len(), 2 * (16 + 8));
+    let entry = rows
+        .iter()
+        .find(|r| r[0] == "longitudinal" && r[1] == "A" && r[2] == "alpha" && r[4] == "q")
+        .unwrap();
+    assert_eq!(entry[3], "rad");
+    assert_eq!(entry[5], "rad/s");
+    assert_printed(
+        "A_Long(2,3) via CSV",
+        entry[7].parse().unwrap(),
+        "0.998",
+        0.0,
+    );
+}
+
+#[test]
+fn json_parses_and_carries_units() {
+    let (code, out, _) = run(&[
+        "linearize",
+        "aircraft/a4-skyhawk.toml",
+        "--format",
+        "json",
+        "--units",
+        "si",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["units"], "si");
+    assert_eq!(v["models"][0]["name"], "longitudinal");
+    assert_eq!(v["models"][0]["states"][0]["unit"], "m/s");
+    let g = v["models"][0]["A"][0][3].as_f64().unwrap();
+    assert!((g + 9.80665).abs() < 1e-9, "{g}");
+    assert!((v["flight_condition"]["airspeed_m_s"].as_f64().unwrap() - 0.4 * 340.294).abs() < 1e-3);
+}
+
+#[test]
+fn velocity_states_and_nondimensional_form() {
+    let (code, out, _) = run(&[
+        "linearize",
+        "aircraft/a4-skyhawk.toml",
+        "--states",
+        "velocity",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("longitudinal,A,w,ft/s,w,ft/s,s,"));
+    let (code, out, _) = run(&[
+        "linearize",
+        "aircraft/a4-skyhawk.toml",
+        "--form",
+        "nondimensional",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("nondimensional, stability axes: A (longitudinal model)"),
+        "{out}"
+    );
+    assert!(
+        out.contains("Vhat (1)") && out.contains("d/dt_hat"),
+        "{out}"
+    );
+}
+
+#[test]
+fn state_space_file_is_shown_as_given() {
+    let (code, out, err) = run(&["linearize", "aircraft/m2-f2.toml", "--axes", "body"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("as given: A (lateral model)"), "{out}");
+    assert!(out.contains("-115.0"), "{out}");
+    assert!(
+        err.contains("note: state-space models are shown as given"),
+        "{err}"
+    );
+}
+
+#[test]
+fn output_is_deterministic() {
+    let a = run(&["linearize", "aircraft/twin-engine.toml", "--format", "json"]);
+    let b = run(&["linearize", "aircraft/twin-engine.toml", "--format", "json"]);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn help_has_examples() {
+    let (code, out, _) = run(&["linearize", "--help"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("Examples:") && out.contains("phugoid linearize aircraft/a4-skyhawk.toml")
+    );
+}
+
+#[test]
+fn every_bundled_aircraft_linearizes() {
+    for entry in std::fs::read_dir(repo_path("aircraft")).unwrap() {
+        let path = entry.unwrap().path();
+        let p = path.to_string_lossy().into_owned();
+        for format in ["table", "csv", "json"] {
+            let (code, out, err) = run(&["linearize", &p, "--format", format]);
+            assert_eq!(code, 0, "{p} {format}: {err}");
+            assert!(!out.is_empty());
+        }
+    }
+}

@@ -1,0 +1,48 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+
+/// Path of a file in the repository.
+pub fn repo_path(relative: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(relative)
+}
+
+/// A printed number and half a unit in its last printed digit: "-1.52e-2" → (-0.0152, 5e-5),
+/// "0.998" → (0.998, 5e-4), "-32.2" → (-32.2, 0.05), "20.5" → (20.5, 0.05).
+pub fn printed(text: &str) -> (f64, f64) {
+    let value: f64 = text.parse().expect("printed number");
+    let (mantissa, exponent) = match text.split_once(['e', 'E']) {
+        Some((m, e)) => (m, e.parse::<i32>().expect("exponent")),
+        None => (text, 0),
+    };
+    let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
+    (value, 0.5 * 10f64.powi(exponent - decimals))
+}
+
+/// Assert that `ours` agrees with a number printed as `text` to its printed precision
+/// (half a unit in the last digit), plus `extra` (absolute) where a test explains why.
+#[track_caller]
+pub fn assert_printed(what: &str, ours: f64, text: &str, extra: f64) {
+    let (value, half_unit) = printed(text);
+    let err = (ours - value).abs();
+    assert!(
+        err <= half_unit + extra,
+        "{what}: ours {ours:.6e}, printed {text} (tolerance {:.1e}, error {err:.2e})",
+        half_unit + extra
+    );
+}
+
+#[test]
+fn printed_precision_is_half_a_unit_in_the_last_digit() {
+    let (v, t) = printed("-1.52e-2");
+    assert_eq!(v, -0.0152);
+    assert!((t - 0.5e-4).abs() < 1e-18);
+    let (v, t) = printed("0.998");
+    assert_eq!(v, 0.998);
+    assert!((t - 5e-4).abs() < 1e-18);
+    let (_, t) = printed("-32.2");
+    assert!((t - 0.05).abs() < 1e-15);
+    let (_, t) = printed("13.5");
+    assert!((t - 0.05).abs() < 1e-15);
+}
