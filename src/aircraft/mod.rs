@@ -187,7 +187,7 @@ pub fn load(path: &std::path::Path) -> Result<Aircraft, LoadError> {
 /// Parse and validate aircraft-file text; `path` is used in messages only.
 pub fn parse(path: &str, text: &str) -> Result<Aircraft, LoadError> {
     let ctx = Context::new(path, text)?;
-    let file: FileSchema = toml::from_str(text).map_err(|e| ctx.from_toml_error(&e))?;
+    let file: FileSchema = toml::from_str(text).map_err(|e| ctx.located_toml_error(&e))?;
     ctx.build(file)
 }
 
@@ -224,7 +224,7 @@ impl<'a> Context<'a> {
     }
 
     /// Turn a serde/toml error into a located diagnostic with a suggestion.
-    fn from_toml_error(&self, e: &toml::de::Error) -> LoadError {
+    fn located_toml_error(&self, e: &toml::de::Error) -> LoadError {
         let msg = e.message().trim_end().to_string();
         let span = e.span();
         // "unknown field `x`, expected one of `a`, `b`" / "expected `a` or `b`"
