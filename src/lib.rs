@@ -8,6 +8,8 @@
 pub mod aero;
 pub mod aircraft;
 pub mod atmosphere;
+pub mod eigen;
 pub mod linear;
+pub mod modes;
 pub mod report;
 pub mod units;
