@@ -329,8 +329,6 @@ fn body_axis_data_load_to_the_same_stability_model() {
         assert!(text.contains(&from), "{from}");
         text = text.replace(&from, &format!("{key} = {new:?}"));
     }
-    text = text.replace("Cn_r = -0.35", &format!("Cn_r = {:?}", db.cn_r));
-    text.push_str(&format!("\n# rotated rate derivatives of side force\n"));
     let text = text.replace(
         "CY_beta = -0.98",
         &format!(
