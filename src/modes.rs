@@ -1122,6 +1122,53 @@ pub fn literal_lateral(d: &LateralLiteral) -> Option<Vec<LiteralApproximation>> 
     all_finite(out)
 }
 
+/// The inputs of the literal approximations for an aircraft defined by derivatives, in SI
+/// units (the roots are in 1/s whatever the output units): dimensional derivatives from
+/// [`crate::linear::dimensional_derivatives`], L = q̄ S C_L and D = q̄ S C_D at the reference
+/// condition, g = 9.80665 m/s².
+pub fn literal_inputs(
+    ac: &crate::aircraft::DerivativeAircraft,
+) -> (LongitudinalLiteral, LateralLiteral) {
+    let d = crate::linear::dimensional_derivatives(ac);
+    let r = &ac.reference;
+    let m = &ac.mass;
+    let qs = r.dynamic_pressure_pa() * ac.geometry.wing_area_m2;
+    let g = crate::units::G0;
+    (
+        LongitudinalLiteral {
+            airspeed: r.airspeed_m_s,
+            mass: m.mass_kg,
+            i_yy: m.iyy_kg_m2,
+            g,
+            lift: qs * r.cl,
+            drag: qs * r.cd,
+            x_u: d.x_u,
+            t_u: d.t_u,
+            z_u: d.z_u,
+            z_w: d.z_w,
+            z_q: d.z_q,
+            m_w: d.m_w,
+            m_q: d.m_q,
+        },
+        LateralLiteral {
+            airspeed: r.airspeed_m_s,
+            mass: m.mass_kg,
+            i_xx: m.ixx_kg_m2,
+            i_zz: m.izz_kg_m2,
+            g,
+            y_v: d.y_v,
+            y_p: d.y_p,
+            y_r: d.y_r,
+            l_v: d.l_v,
+            l_p: d.l_p,
+            l_r: d.l_r,
+            n_v: d.n_v,
+            n_p: d.n_p,
+            n_r: d.n_r,
+        },
+    )
+}
+
 /// Literal approximations set beside the exact mode of the same kind (first such mode).
 pub fn match_literal(
     analysis: &ModalAnalysis,
@@ -1364,7 +1411,7 @@ pub fn modes_table(a: &ModalAnalysis) -> DataTable {
         let x = &m.metrics;
         t.rows.push(vec![
             a.model.as_str().into(),
-            Value::Number(m.number as f64),
+            Value::Text(m.number.to_string()),
             m.name().into(),
             Value::Number(x.sigma),
             Value::Number(x.omega_d),
@@ -1420,7 +1467,7 @@ pub fn eigenvector_table(a: &ModalAnalysis, scaling: Option<&Scaling>) -> DataTa
             let scaled = scaling.is_some_and(|sc| sc.factor(s) != 1.0);
             t.rows.push(vec![
                 a.model.as_str().into(),
-                Value::Number(m.number as f64),
+                Value::Text(m.number.to_string()),
                 m.name().into(),
                 s.name.as_str().into(),
                 if scaled {
@@ -1511,7 +1558,7 @@ pub fn approximation_table(a: &ModalAnalysis, approximations: &[Approximation]) 
         t.rows.push(vec![
             a.model.as_str().into(),
             if ap.mode > 0 {
-                Value::Number(ap.mode as f64)
+                Value::Text(ap.mode.to_string())
             } else {
                 Value::Empty
             },

@@ -224,7 +224,7 @@ fn a4_longitudinal_eigenvectors_10_1_3() {
     let row = |state: &str| {
         t.rows
             .iter()
-            .find(|r| r[1] == 1.0.into() && r[3] == state.into())
+            .find(|r| r[1] == "1".into() && r[3] == state.into())
             .unwrap()
             .clone()
     };
