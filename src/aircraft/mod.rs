@@ -175,6 +175,14 @@ pub struct Aircraft {
     pub warnings: Vec<String>,
 }
 
+/// Byte span of the value at a key path (`["orbital", "mass"]`) in TOML text, or of the
+/// deepest table on the path that exists; `None` if the text does not parse. For modules
+/// that validate their own tables and report with [`Diagnostic::at`].
+pub fn locate(text: &str, path: &[&str]) -> Option<Range<usize>> {
+    let doc = DeTable::parse(text).ok()?;
+    span_of(doc.get_ref(), path)
+}
+
 /// Read and validate an aircraft file.
 pub fn load(path: &std::path::Path) -> Result<Aircraft, LoadError> {
     let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
@@ -374,6 +382,13 @@ impl<'a> Context<'a> {
                 file.controls,
                 &mut warnings,
             )?)),
+            (None, false) if file.orbital.is_some() => {
+                return Err(self.error(
+                    key_span_of(self.doc.get_ref(), &["orbital"]),
+                    "this file defines only an [orbital] vehicle, no linear model: use \
+                     `phugoid orbital` (or add [derivatives] or [state_space.NAME] tables)",
+                ));
+            }
             (None, false) => {
                 return Err(self.error(
                     Some(0..0),

@@ -31,6 +31,10 @@ pub struct FileSchema {
     pub controls: Option<ControlsSchema>,
     #[serde(default)]
     pub state_space: Option<std::collections::BTreeMap<String, StateSpaceSchema>>,
+    /// Vehicle data for the spherical-Earth long-period analysis (`phugoid orbital`); parsed
+    /// and validated by the `orbital` module, not here.
+    #[serde(default)]
+    pub orbital: Option<toml::Value>,
 }
 
 /// Axis system of the inertias and lateral-directional moment derivatives.
