@@ -204,7 +204,11 @@ impl Work {
         Work {
             n,
             h,
-            v: if vectors { vec![0.0; n * n] } else { Vec::new() },
+            v: if vectors {
+                vec![0.0; n * n]
+            } else {
+                Vec::new()
+            },
             ort: vec![0.0; n],
             d: vec![0.0; n],
             e: vec![0.0; n],
@@ -698,12 +702,7 @@ impl Work {
                             if vr == 0.0 && vi == 0.0 {
                                 vr = small * (w.abs() + q.abs() + x.abs() + y.abs() + z.abs());
                             }
-                            let c = cdiv(
-                                x * r - z * ra + q * sa,
-                                x * s - z * sa - q * ra,
-                                vr,
-                                vi,
-                            );
+                            let c = cdiv(x * r - z * ra + q * sa, x * s - z * sa - q * ra, vr, vi);
                             h[idx(i, nu - 1)] = c.re;
                             h[idx(i, nu)] = c.im;
                             if x.abs() > z.abs() + q.abs() {
@@ -712,12 +711,8 @@ impl Work {
                                 h[idx(i + 1, nu)] =
                                     (-sa - w * h[idx(i, nu)] - q * h[idx(i, nu - 1)]) / x;
                             } else {
-                                let c = cdiv(
-                                    -r - y * h[idx(i, nu - 1)],
-                                    -s - y * h[idx(i, nu)],
-                                    z,
-                                    q,
-                                );
+                                let c =
+                                    cdiv(-r - y * h[idx(i, nu - 1)], -s - y * h[idx(i, nu)], z, q);
                                 h[idx(i + 1, nu - 1)] = c.re;
                                 h[idx(i + 1, nu)] = c.im;
                             }
@@ -760,30 +755,28 @@ impl Work {
                 // block convention A [x y] = [x y] [[d, e], [−e, d]]).
                 let (re_col, im_col, sign) = (i, i + 1, self.e[i].signum());
                 let lambda = Complex::new(self.d[i], self.e[i].abs());
-                let mut vec: Vec<Complex<f64>> = (0..n)
-                    .map(|k| {
-                        Complex::new(
+                {
+                    let column = &mut vectors.as_mut_slice()[col * n..(col + 1) * n];
+                    for (k, c) in column.iter_mut().enumerate() {
+                        *c = Complex::new(
                             self.scale[k] * self.v[k * n + re_col],
                             sign * self.scale[k] * self.v[k * n + im_col],
-                        )
-                    })
-                    .collect();
-                normalize(&mut vec);
+                        );
+                    }
+                    normalize(column);
+                }
                 for k in 0..n {
-                    vectors[(k, col)] = vec[k];
-                    vectors[(k, col + 1)] = vec[k].conj();
+                    vectors[(k, col + 1)] = vectors[(k, col)].conj();
                 }
                 values.push(lambda);
                 values.push(lambda.conj());
                 col += 2;
             } else {
-                let mut vec: Vec<Complex<f64>> = (0..n)
-                    .map(|k| Complex::new(self.scale[k] * self.v[k * n + i], 0.0))
-                    .collect();
-                normalize(&mut vec);
-                for k in 0..n {
-                    vectors[(k, col)] = vec[k];
+                let column = &mut vectors.as_mut_slice()[col * n..(col + 1) * n];
+                for (k, c) in column.iter_mut().enumerate() {
+                    *c = Complex::new(self.scale[k] * self.v[k * n + i], 0.0);
                 }
+                normalize(column);
                 values.push(Complex::new(self.d[i], 0.0));
                 col += 1;
             }
@@ -948,7 +941,11 @@ mod tests {
     fn jordan_block_is_finite() {
         let a = DMatrix::from_row_slice(3, 3, &[1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0]);
         let eig = eigen(&a).unwrap();
-        assert!(eig.vectors.iter().all(|c| c.re.is_finite() && c.im.is_finite()));
+        assert!(
+            eig.vectors
+                .iter()
+                .all(|c| c.re.is_finite() && c.im.is_finite())
+        );
         assert!(eig.values.iter().all(|c| (c.re - 1.0).abs() < 1e-5));
     }
 

@@ -63,7 +63,9 @@ pub enum ModesError {
         count: usize,
     },
     /// Bad duration or time step for a response.
-    #[error("invalid time grid: duration {duration} and step {dt} must be finite, positive, with at most {max} samples")]
+    #[error(
+        "invalid time grid: duration {duration} and step {dt} must be finite, positive, with at most {max} samples"
+    )]
     TimeGrid {
         /// Duration asked for.
         duration: f64,
@@ -229,7 +231,11 @@ pub fn metrics(lambda: Complex<f64>, zero_tol: f64) -> ModeMetrics {
     };
     let (wn, zeta, period) = if oscillatory {
         let wn = lambda.norm();
-        (Some(wn), Some(-sigma / wn), Some(2.0 * std::f64::consts::PI / omega_d))
+        (
+            Some(wn),
+            Some(-sigma / wn),
+            Some(2.0 * std::f64::consts::PI / omega_d),
+        )
     } else {
         (None, None, None)
     };
@@ -493,10 +499,8 @@ pub fn analyze(ss: &StateSpace) -> Result<ModalAnalysis, ModesError> {
                 kind: WarningKind::Unidentified,
                 message: format!(
                     "mode {} of the {} model is unidentified: no group of states carries a \
-                     clear majority ({})",
-                    m.number,
-                    ss.name,
-                    participation_text(m, &ss.states)
+                     clear majority (see its participation)",
+                    m.number, ss.name
                 ),
             });
         }
@@ -617,10 +621,11 @@ pub fn identify(
         return (ModeKind::Unidentified, None);
     }
     if zero_root {
-        let (k, p) = participation
-            .iter()
-            .enumerate()
-            .fold((0, 0.0), |best, (k, &p)| if p > best.1 { (k, p) } else { best });
+        let (k, p) =
+            participation.iter().enumerate().fold(
+                (0, 0.0),
+                |best, (k, &p)| if p > best.1 { (k, p) } else { best },
+            );
         return if p > SINGLE_SHARE {
             (ModeKind::Integrator, Some(k))
         } else {
@@ -1283,7 +1288,11 @@ pub fn initial_condition_response(
             let mut i = 0;
             while i < n {
                 starts.push(i);
-                i += if eig.values[i].im > 0.0 && i + 1 < n { 2 } else { 1 };
+                i += if eig.values[i].im > 0.0 && i + 1 < n {
+                    2
+                } else {
+                    1
+                };
             }
             let Some(&root) = k.checked_sub(1).and_then(|j| starts.get(j)) else {
                 return Err(ModesError::NoSuchMode {
@@ -1307,13 +1316,11 @@ pub fn initial_condition_response(
             let values = time
                 .iter()
                 .map(|&t| {
-                    let q: Vec<Complex<f64>> = (0..n)
-                        .map(|i| q0[i] * (eig.values[i] * t).exp())
-                        .collect();
+                    let q: Vec<Complex<f64>> =
+                        (0..n).map(|i| q0[i] * (eig.values[i] * t).exp()).collect();
                     (0..n)
                         .map(|s| {
-                            let x: Complex<f64> =
-                                (0..n).map(|i| eig.vectors[(s, i)] * q[i]).sum();
+                            let x: Complex<f64> = (0..n).map(|i| eig.vectors[(s, i)] * q[i]).sum();
                             finite_or_max(x.re)
                         })
                         .collect()
@@ -1644,7 +1651,10 @@ mod tests {
         assert_eq!(r.period, None);
         let z = metrics(Complex::new(0.0, 0.0), 1e-12);
         assert_eq!(z.stability, Stability::Neutral);
-        assert_eq!((z.t_half, z.t_double, z.tau, z.wn), (None, None, None, None));
+        assert_eq!(
+            (z.t_half, z.t_double, z.tau, z.wn),
+            (None, None, None, None)
+        );
     }
 
     #[test]

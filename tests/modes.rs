@@ -33,7 +33,12 @@ fn model(name: &str, states: &[(&str, &str)], a: &[f64]) -> StateSpace {
 fn a4_longitudinal() -> StateSpace {
     model(
         "longitudinal",
-        &[("u", "ft/s"), ("alpha", "rad"), ("q", "rad/s"), ("theta", "rad")],
+        &[
+            ("u", "ft/s"),
+            ("alpha", "rad"),
+            ("q", "rad/s"),
+            ("theta", "rad"),
+        ],
         &[
             -1.52e-2, -2.26, 0.0, -32.2, //
             -3.16e-4, -0.877, 0.998, 0.0, //
@@ -47,7 +52,12 @@ fn a4_longitudinal() -> StateSpace {
 fn a4_lateral() -> StateSpace {
     model(
         "lateral",
-        &[("beta", "rad"), ("p", "rad/s"), ("r", "rad/s"), ("phi", "rad")],
+        &[
+            ("beta", "rad"),
+            ("p", "rad/s"),
+            ("r", "rad/s"),
+            ("phi", "rad"),
+        ],
         &[
             -0.248, 0.0, -1.0, 0.072, //
             -23.0, -1.68, 0.808, 0.0, //
@@ -61,7 +71,12 @@ fn a4_lateral() -> StateSpace {
 fn m2f2() -> StateSpace {
     model(
         "lateral",
-        &[("beta", "deg"), ("p", "deg/s"), ("r", "deg/s"), ("phi", "deg")],
+        &[
+            ("beta", "deg"),
+            ("p", "deg/s"),
+            ("r", "deg/s"),
+            ("phi", "deg"),
+        ],
         &[
             -0.4183, 0.0, -1.0, 0.0919, //
             -115.0, -0.885, 1.18, 0.0, //
@@ -75,7 +90,12 @@ fn m2f2() -> StateSpace {
 fn relaxed_longitudinal() -> StateSpace {
     model(
         "longitudinal",
-        &[("V", "ft/s"), ("alpha", "rad"), ("q", "rad/s"), ("theta", "rad")],
+        &[
+            ("V", "ft/s"),
+            ("alpha", "rad"),
+            ("q", "rad/s"),
+            ("theta", "rad"),
+        ],
         &[
             -1.93e-2, 8.82, -0.575, -32.2, //
             -2.54e-4, -1.02, 0.905, 0.0, //
@@ -89,7 +109,12 @@ fn relaxed_longitudinal() -> StateSpace {
 fn problem_12_2() -> StateSpace {
     model(
         "lateral",
-        &[("beta", "rad"), ("p", "rad/s"), ("r", "rad/s"), ("phi", "rad")],
+        &[
+            ("beta", "rad"),
+            ("p", "rad/s"),
+            ("r", "rad/s"),
+            ("phi", "rad"),
+        ],
         &[
             0.322, 0.0364, -0.992, 0.064, //
             -30.6, -3.68, 0.665, 0.0, //
@@ -142,14 +167,34 @@ fn a4_longitudinal_eigenvalues_and_table_10_1() {
     close(ph.metrics.zeta.unwrap(), 0.0696, 0.0003, "phugoid zeta");
     // Table 10.1. The book evaluated t½ = ln(1/2)/σ with σ rounded to −1.17 (0.5924 s);
     // σ = −1.16938 gives 0.5927 s, so the tolerance is one unit of the last digit.
-    close(sp.metrics.t_half.unwrap(), 0.592, 0.001, "short period t_half");
-    close(sp.metrics.period.unwrap(), 2.05, 0.005, "short period period");
-    close(sp.metrics.cycles_half.unwrap(), 0.289, 0.0005, "short period N_half");
+    close(
+        sp.metrics.t_half.unwrap(),
+        0.592,
+        0.001,
+        "short period t_half",
+    );
+    close(
+        sp.metrics.period.unwrap(),
+        2.05,
+        0.005,
+        "short period period",
+    );
+    close(
+        sp.metrics.cycles_half.unwrap(),
+        0.289,
+        0.0005,
+        "short period N_half",
+    );
     close(ph.metrics.t_half.unwrap(), 103.0, 0.5, "phugoid t_half");
     close(ph.metrics.period.unwrap(), 65.4, 0.05, "phugoid period");
     // N½ = 1.57 in the book is 103/65.4 = 1.575 from the rounded entries above it; from the
     // unrounded t½ and T it is 1.577. Tolerance one unit of the last digit.
-    close(ph.metrics.cycles_half.unwrap(), 1.57, 0.01, "phugoid N_half");
+    close(
+        ph.metrics.cycles_half.unwrap(),
+        1.57,
+        0.01,
+        "phugoid N_half",
+    );
     assert_eq!(sp.metrics.stability, Stability::Stable);
     assert_eq!(ph.metrics.stability, Stability::Stable);
     assert_eq!(sp.metrics.tau, None);
@@ -257,13 +302,19 @@ fn a4_scaled_eigenvectors_show_short_period_at_constant_speed() {
     let mags: Vec<f64> = v.iter().map(|r| r.complex().norm()).collect();
     // Largest is α, then θ; û and q̂ are small.
     assert_eq!(mags[1], 1.0);
-    assert!(mags[3] > 0.9 && mags[0] < 0.03 && mags[2] < 0.04, "{mags:?}");
+    assert!(
+        mags[3] > 0.9 && mags[0] < 0.03 && mags[2] < 0.04,
+        "{mags:?}"
+    );
     // Phugoid: "even if u is scaled by V it is still much larger than α and q, and only
     // slightly smaller than θ".
     let p = modes::eigenvector(&a, 2, Some(&sc));
     let pm: Vec<f64> = p.iter().map(|r| r.complex().norm()).collect();
     assert_eq!(pm[3], 1.0);
-    assert!(pm[0] > 0.7 && pm[0] < 1.0 && pm[1] < 0.02 && pm[2] < 0.01, "{pm:?}");
+    assert!(
+        pm[0] > 0.7 && pm[0] < 1.0 && pm[1] < 0.02 && pm[2] < 0.01,
+        "{pm:?}"
+    );
 }
 
 #[test]
@@ -364,8 +415,18 @@ fn a4_literal_short_period_10_1() {
     // L = q̄S C_L the exact phugoid (ω_n 0.0963, ζ 0.0698) is approximated by 0.0999, 0.0758.
     let ef = out.iter().find(|x| x.equation == "10.2e-f").unwrap();
     let m = modes::metrics(ef.root.complex(), 0.0);
-    close(m.wn.unwrap(), 2f64.sqrt() * lit.lift / (d.m * d.v), 1e-12, "10.2e");
-    close(m.zeta.unwrap(), 1.0 / (2f64.sqrt() * cl / cd), 1e-12, "10.2f");
+    close(
+        m.wn.unwrap(),
+        2f64.sqrt() * lit.lift / (d.m * d.v),
+        1e-12,
+        "10.2e",
+    );
+    close(
+        m.zeta.unwrap(),
+        1.0 / (2f64.sqrt() * cl / cd),
+        1e-12,
+        "10.2f",
+    );
     // 10.2c and 10.2d coincide when X_u = −2D/V and Z_u = −2L/V (Durham's derivation).
     let (c, dd) = (&out[2], &out[3]);
     assert!((c.root.complex() - dd.root.complex()).norm() < 1e-12);
@@ -432,7 +493,12 @@ fn a4_literal_lateral_10_4_to_10_6() {
         .iter()
         .find(|x| x.equation == "10.5 simplified")
         .unwrap();
-    close(dr_u.root.re, -0.4365, 0.00005, "unprimed simplified DR sigma (ours)");
+    close(
+        dr_u.root.re,
+        -0.4365,
+        0.00005,
+        "unprimed simplified DR sigma (ours)",
+    );
     // Roll 10.4 with the primed L_p is the numerical −1.68 of §10.2.4.
     close(p[0].root.re, -1.68, 1e-12, "roll 10.4");
     // The full 10.6b with the primed set reproduces the numerical spiral approximation
@@ -478,7 +544,12 @@ fn a4_lateral_eigenvalues_and_table_10_3() {
     assert_eq!(roll.metrics.period, None);
     // Time constants τ = −1/λ.
     close(roll.metrics.tau.unwrap(), 1.0 / 1.83, 0.002, "roll tau");
-    close(spiral.metrics.tau.unwrap(), 1.0 / 7.51e-3, 0.1, "spiral tau");
+    close(
+        spiral.metrics.tau.unwrap(),
+        1.0 / 7.51e-3,
+        0.1,
+        "spiral tau",
+    );
 }
 
 #[test]
@@ -518,8 +589,18 @@ fn a4_lateral_eigenvectors_10_2_3() {
         c(0.450, 0.245),
         c(-0.162, 0.149),
     ];
-    let v3 = [c(-0.00480, 0.0), c(-0.878, 0.0), c(0.0269, 0.0), c(0.479, 0.0)];
-    let v4 = [c(0.00305, 0.0), c(-0.00749, 0.0), c(0.0711, 0.0), c(0.997, 0.0)];
+    let v3 = [
+        c(-0.00480, 0.0),
+        c(-0.878, 0.0),
+        c(0.0269, 0.0),
+        c(0.479, 0.0),
+    ];
+    let v4 = [
+        c(0.00305, 0.0),
+        c(-0.00749, 0.0),
+        c(0.0711, 0.0),
+        c(0.997, 0.0),
+    ];
     same_direction(&a.eigenvectors[0], &v1, 1, 0.01);
     // The roll vector's β entry (−0.00480) is the least accurate (1.8%: a difference of
     // printed entries), the others agree to 1%.
@@ -559,7 +640,12 @@ fn a4_lateral_numerical_approximations_10_2_4() {
     let ab = modes::analyze(&book).unwrap();
     let (apb, _) = modes::numerical_approximations(&book, &ab);
     let spb = apb.iter().find(|x| x.kind == ModeKind::Spiral).unwrap();
-    close(spb.root.re, -0.0081, 0.00005, "spiral approx (A33 = -0.590)");
+    close(
+        spb.root.re,
+        -0.0081,
+        0.00005,
+        "spiral approx (A33 = -0.590)",
+    );
 }
 
 // ---------------------------------------------------------------------------------------
@@ -620,7 +706,12 @@ fn relaxed_stability_real_short_period_and_phugoid_roots() {
     let real: Vec<_> = a.modes.iter().filter(|m| !m.oscillatory).collect();
     assert_eq!(real.len(), 2);
     let sp = mode(&a, ModeKind::ShortPeriodReal);
-    close(sp.eigenvalue.re, -1.91349042, 5e-9, "real short period root");
+    close(
+        sp.eigenvalue.re,
+        -1.91349042,
+        5e-9,
+        "real short period root",
+    );
     let ph = mode(&a, ModeKind::PhugoidReal);
     close(ph.eigenvalue.re, 0.09726292, 5e-9, "real phugoid root");
     assert_eq!(ph.metrics.stability, Stability::Unstable);
@@ -641,13 +732,23 @@ fn problem_12_2_lateral_modes() {
     // No roots are printed; numpy 2 gives −3.6222752, −0.09737132 ± j3.03910269,
     // −0.01698216.
     let a = modes::analyze(&problem_12_2()).unwrap();
-    close(mode(&a, ModeKind::Roll).eigenvalue.re, -3.6222752, 5e-8, "roll");
+    close(
+        mode(&a, ModeKind::Roll).eigenvalue.re,
+        -3.6222752,
+        5e-8,
+        "roll",
+    );
     let dr = mode(&a, ModeKind::DutchRoll);
     close(dr.eigenvalue.re, -0.09737132, 5e-9, "DR sigma");
     close(dr.eigenvalue.im, 3.03910269, 5e-9, "DR omega_d");
     // ζ_DR ≈ 0.032 — the problem asks to raise it to ≈ 0.7.
     assert!(dr.metrics.zeta.unwrap() < 0.04);
-    close(mode(&a, ModeKind::Spiral).eigenvalue.re, -0.01698216, 5e-9, "spiral");
+    close(
+        mode(&a, ModeKind::Spiral).eigenvalue.re,
+        -0.01698216,
+        5e-9,
+        "spiral",
+    );
 }
 
 // ---------------------------------------------------------------------------------------
@@ -681,7 +782,11 @@ fn altitude_integrator_and_height_mode() {
     let a = modes::analyze(&a4_with_altitude(0.0, 0.0)).unwrap();
     let int = mode(&a, ModeKind::Integrator);
     assert_eq!(int.name(), "integrator (h)");
-    assert!(a.warnings.iter().any(|w| w.kind == WarningKind::ZeroEigenvalue));
+    assert!(
+        a.warnings
+            .iter()
+            .any(|w| w.kind == WarningKind::ZeroEigenvalue)
+    );
     assert_eq!(int.metrics.t_half, None);
     assert_eq!(int.metrics.tau, None);
     // With the density gradient (scale height ≈ 30 000 ft: drag falls and lift falls with
@@ -729,7 +834,11 @@ fn unnamed_states_are_unidentified_not_guessed() {
     }
     let a = modes::analyze(&ss).unwrap();
     assert!(a.modes.iter().all(|m| m.kind == ModeKind::Unidentified));
-    assert!(a.warnings.iter().any(|w| w.kind == WarningKind::Unidentified));
+    assert!(
+        a.warnings
+            .iter()
+            .any(|w| w.kind == WarningKind::Unidentified)
+    );
     // The evidence is still there.
     assert!(a.modes.iter().all(|m| m.participation.len() == 4));
 }
@@ -768,9 +877,13 @@ fn repeated_defective_and_zero_roots_never_give_nan() {
             assert!(m.participation.iter().all(|p| p.is_finite()));
         }
         assert!(!r.warnings.is_empty(), "{a:?} should warn");
-        let resp =
-            modes::initial_condition_response(&ss, &InitialCondition::State(vec![1.0, 0.5]), 2.0, 0.1)
-                .unwrap();
+        let resp = modes::initial_condition_response(
+            &ss,
+            &InitialCondition::State(vec![1.0, 0.5]),
+            2.0,
+            0.1,
+        )
+        .unwrap();
         assert!(resp.values.iter().flatten().all(|x| x.is_finite()));
         for t in [
             modes::modes_table(&r),
@@ -813,16 +926,17 @@ fn response_to_a_mode_stays_in_that_mode() {
     }
     // Tables.
     let t = modes::response_table(&r);
-    assert_eq!(t.columns, ["t_s", "u_ft_s", "alpha_rad", "q_rad_s", "theta_rad"]);
+    assert_eq!(
+        t.columns,
+        ["t_s", "u_ft_s", "alpha_rad", "q_rad_s", "theta_rad"]
+    );
     assert!(modes::initial_condition_response(&ss, &InitialCondition::Mode(3), 1.0, 0.1).is_err());
     assert!(modes::initial_condition_response(&ss, &InitialCondition::Mode(0), 1.0, 0.1).is_err());
     assert!(
         modes::initial_condition_response(&ss, &InitialCondition::State(vec![1.0]), 1.0, 0.1)
             .is_err()
     );
-    assert!(
-        modes::initial_condition_response(&ss, &InitialCondition::Mode(1), 1.0, 0.0).is_err()
-    );
+    assert!(modes::initial_condition_response(&ss, &InitialCondition::Mode(1), 1.0, 0.0).is_err());
 }
 
 #[test]
@@ -850,9 +964,17 @@ fn tables_have_stable_unit_suffixed_columns() {
         ]
     );
     let csv = phugoid::report::render_csv(&t).unwrap();
-    assert!(csv.lines().nth(1).unwrap().starts_with("longitudinal,1,short period,-1.1693"));
+    assert!(
+        csv.lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("longitudinal,1,short period,-1.1693")
+    );
     let s = modes::sensitivity_table(&a);
-    assert_eq!(s.columns[2..], ["lambda_1", "lambda_2", "lambda_3", "lambda_4"]);
+    assert_eq!(
+        s.columns[2..],
+        ["lambda_1", "lambda_2", "lambda_3", "lambda_4"]
+    );
     let (ap, _) = modes::numerical_approximations(&a4_longitudinal(), &a);
     let at = modes::approximation_table(&a, &ap);
     assert_eq!(at.rows.len(), 2);

@@ -1,0 +1,132 @@
+//! `phugoid modes` end to end on the bundled A-4 (Durham §10.1–10.2).
+
+use assert_cmd::Command;
+
+fn phugoid() -> Command {
+    Command::cargo_bin("phugoid").expect("binary")
+}
+
+#[test]
+fn modes_table_names_the_a4_modes() {
+    let out = phugoid()
+        .args(["modes", "aircraft/a4-skyhawk.toml"])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    for name in [
+        "short period",
+        "phugoid",
+        "Dutch roll",
+        "roll",
+        "spiral",
+        "wn_rad_s",
+    ] {
+        assert!(text.contains(name), "missing {name}:\n{text}");
+    }
+    // Short period −1.17 ± j3.06 (Durham §10.1.2), printed with 4 significant figures.
+    assert!(text.contains("-1.169"), "{text}");
+}
+
+#[test]
+fn modes_csv_has_stable_columns_and_book_values() {
+    let out = phugoid()
+        .args(["modes", "aircraft/a4-skyhawk.toml", "--format", "csv"])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "model,mode,name,sigma_1_s,omega_d_rad_s,wn_rad_s,zeta,period_s,t_half_s,t_double_s,\
+         cycles_half,cycles_double,tau_s,stability,participation"
+    );
+    let rows: Vec<Vec<String>> = lines
+        .map(|l| {
+            csv::ReaderBuilder::new()
+                .has_headers(false)
+                .from_reader(l.as_bytes())
+                .records()
+                .next()
+                .unwrap()
+                .unwrap()
+                .iter()
+                .map(str::to_string)
+                .collect()
+        })
+        .collect();
+    let find = |name: &str| rows.iter().find(|r| r[2] == name).unwrap().clone();
+    let num = |r: &[String], i: usize| r[i].parse::<f64>().unwrap();
+    // Table 10.1: short period t½ 0.592 s, T 2.05 s; Table 10.3: roll t½ 0.379 s, spiral
+    // 92.3 s. The linearized A-4 differs from the book's printed matrices in the 3rd digit,
+    // so one unit of the last printed digit is allowed.
+    let sp = find("short period");
+    assert!((num(&sp, 8) - 0.592).abs() < 0.002, "{sp:?}");
+    assert!((num(&sp, 7) - 2.05).abs() < 0.01, "{sp:?}");
+    let roll = find("roll");
+    assert!((num(&roll, 8) - 0.379).abs() < 0.002, "{roll:?}");
+    let spiral = find("spiral");
+    assert!((num(&spiral, 8) - 92.3).abs() < 0.2, "{spiral:?}");
+    assert_eq!(rows.len(), 5);
+}
+
+#[test]
+fn modes_detail_tables_and_response() {
+    phugoid()
+        .args([
+            "modes",
+            "aircraft/a4-skyhawk.toml",
+            "--eigenvectors",
+            "--scaled",
+            "--sensitivity",
+            "--approximations",
+        ])
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("Modal sensitivity"))
+        .stdout(predicates::str::contains("eq. 10.1"))
+        .stdout(predicates::str::contains("phase_deg"));
+    let out = phugoid()
+        .args([
+            "modes",
+            "aircraft/a4-skyhawk.toml",
+            "--model-name",
+            "longitudinal",
+            "--response",
+            "2",
+            "--duration",
+            "10",
+            "--dt",
+            "1",
+            "--format",
+            "csv",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(
+        text.starts_with("t_s,u_ft_s,alpha_rad,q_rad_s,theta_rad\n0,1,"),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 12);
+    // Two detail tables cannot share one CSV.
+    phugoid()
+        .args([
+            "modes",
+            "aircraft/a4-skyhawk.toml",
+            "--sensitivity",
+            "--eigenvectors",
+            "--format",
+            "csv",
+        ])
+        .assert()
+        .code(2);
+}
+
+#[test]
+fn modes_json_and_m2f2() {
+    phugoid()
+        .args(["modes", "aircraft/m2-f2.toml", "--format", "json"])
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("\"kind\": \"roll_spiral\""));
+}
