@@ -703,7 +703,11 @@ impl Scaling {
     /// Factor d_k by which state k is multiplied (x̂_k = d_k x_k). States that are already
     /// non-dimensional (unit `1`) and states with no reference (angles, h) keep factor 1.
     pub fn factor(&self, state: &Signal) -> f64 {
-        if state.unit == "1" || state.unit.is_empty() || !(self.airspeed > 0.0) {
+        if state.unit == "1"
+            || state.unit.is_empty()
+            || !self.airspeed.is_finite()
+            || self.airspeed <= 0.0
+        {
             return 1.0;
         }
         let v = self.airspeed;
@@ -798,13 +802,13 @@ pub fn numerical_approximations(
         }
         let sigma_here = mode.metrics.sigma.abs();
         let mut fast = Vec::new();
-        for k in 0..n {
+        for (k, row) in s.iter().enumerate() {
             if keep.contains(&k) {
                 continue;
             }
             // The mode, other than this one, in which state k is most sensitive.
             let mut best: Option<(usize, f64)> = None;
-            for (root, &val) in s[k].iter().enumerate() {
+            for (root, &val) in row.iter().enumerate() {
                 let m = mode_of_root[root];
                 if m == mi {
                     continue;

@@ -398,9 +398,9 @@ fn a4_literal_short_period_10_1() {
     assert_eq!(sp.equation, "10.1");
     // Ã_SP = [−0.879 1.00; −9.77 −1.12], λ̃_SP = −1.00 ± j3.12, ω_n 3.28, ζ 0.307.
     let want = [[-0.879, 1.00], [-9.77, -1.12]];
-    for i in 0..2 {
-        for j in 0..2 {
-            close(sp.matrix[i][j], want[i][j], 0.005, "literal SP matrix");
+    for (row, want_row) in sp.matrix.iter().zip(want) {
+        for (x, w) in row.iter().zip(want_row) {
+            close(*x, w, 0.005, "literal SP matrix");
         }
     }
     close(sp.root.re, -1.00, 0.005, "literal SP sigma");
