@@ -304,7 +304,9 @@ fn modes_command(args: &ModesArgs) -> Result<String, Failure> {
     if let Some(name) = &args.model_name {
         models.retain(|m| &m.name == name);
         if models.is_empty() {
-            return Err(Failure::input(format!("no model named {name:?} in the file")));
+            return Err(Failure::input(format!(
+                "no model named {name:?} in the file"
+            )));
         }
     }
     let start = match args.response.as_deref() {
@@ -331,7 +333,9 @@ fn modes_command(args: &ModesArgs) -> Result<String, Failure> {
         Model::StateSpace(_) => (None, None),
     };
     if args.scaled && scaling.is_none() {
-        eprintln!("note: --scaled needs the airspeed, chord and span of a derivative model; eigenvectors are unscaled");
+        eprintln!(
+            "note: --scaled needs the airspeed, chord and span of a derivative model; eigenvectors are unscaled"
+        );
     }
     let scaling = scaling.filter(|_| args.scaled);
     let mut tables: Vec<Vec<phugoid::report::DataTable>> = vec![Vec::new(); 5];
