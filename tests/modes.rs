@@ -858,8 +858,15 @@ fn repeated_defective_and_zero_roots_never_give_nan() {
     for a in cases {
         let ss = model("x", &[("theta", "rad"), ("q", "rad/s")], &a);
         let r = modes::analyze(&ss).unwrap();
-        let json = serde_json::to_string(&r).unwrap();
-        assert!(!json.contains("NaN") && !json.contains("null") || !json.contains("NaN"));
+        // serde_json writes NaN as null: check the numeric content directly instead.
+        assert!(serde_json::to_string(&r).is_ok());
+        assert!(
+            r.eigenvectors
+                .iter()
+                .flatten()
+                .all(|c| c.re.is_finite() && c.im.is_finite())
+        );
+        assert!(r.modal_rcond.is_finite());
         for m in &r.modes {
             for x in [
                 Some(m.metrics.sigma),
