@@ -791,10 +791,11 @@ pub fn normalize(v: &mut [Complex<f64>]) {
     let mut best = 0;
     let mut best_mag = 0.0;
     for (k, c) in v.iter().enumerate() {
-        let m = c.norm();
+        // Squared magnitudes (no hypot in this hot loop).
+        let m = c.norm_sqr();
         // Prefer the earlier entry unless a later one is clearly larger, so that ties from
         // rounding do not flip the reference entry.
-        if m > best_mag * (1.0 + 1e-12) {
+        if m > best_mag * (1.0 + 2e-12) {
             best = k;
             best_mag = m;
         }
@@ -845,9 +846,9 @@ pub fn complex_inverse(m: &DMatrix<Complex<f64>>) -> Option<(DMatrix<Complex<f64
     }
     for col in 0..n {
         let mut piv = col;
-        let mut best = a[col * n + col].norm();
+        let mut best = a[col * n + col].norm_sqr();
         for r in col + 1..n {
-            let mag = a[r * n + col].norm();
+            let mag = a[r * n + col].norm_sqr();
             if mag > best {
                 best = mag;
                 piv = r;
@@ -886,7 +887,7 @@ pub fn complex_inverse(m: &DMatrix<Complex<f64>>) -> Option<(DMatrix<Complex<f64
     let result = DMatrix::from_fn(n, n, |i, j| inv[i * n + j]);
     let norm1 = |x: &DMatrix<Complex<f64>>| {
         (0..n)
-            .map(|j| (0..n).map(|i| x[(i, j)].norm()).sum::<f64>())
+            .map(|j| (0..n).map(|i| x[(i, j)].norm_sqr().sqrt()).sum::<f64>())
             .fold(0.0, f64::max)
     };
     let (nm, ni) = (norm1(m), norm1(&result));

@@ -395,7 +395,7 @@ pub fn analyze(ss: &StateSpace) -> Result<ModalAnalysis, ModesError> {
             for (i, row) in s.iter_mut().enumerate() {
                 let mut sum = 0.0;
                 for (j, cell) in row.iter_mut().enumerate() {
-                    *cell = (eig.vectors[(i, j)] * minv[(j, i)]).norm();
+                    *cell = (eig.vectors[(i, j)] * minv[(j, i)]).norm_sqr().sqrt();
                     sum += *cell;
                 }
                 if sum > 0.0 && sum.is_finite() {
@@ -422,7 +422,8 @@ pub fn analyze(ss: &StateSpace) -> Result<ModalAnalysis, ModesError> {
     for i in 0..n {
         for j in i + 1..n {
             let (a, b) = (eig.values[i], eig.values[j]);
-            if (a - b).norm() <= 1e-8 * a.norm().max(b.norm()).max(norm_a * 1e-3) {
+            let scale = 1e-8 * a.norm_sqr().max(b.norm_sqr()).sqrt().max(norm_a * 1e-3);
+            if (a - b).norm_sqr() <= scale * scale {
                 warnings.push(Warning {
                     kind: WarningKind::RepeatedEigenvalue,
                     message: format!(
