@@ -1,0 +1,188 @@
+//! Command-line interface: argument parsing, dispatch, and the edge where library errors
+//! become messages on stderr and exit codes (0 success, 1 analysis failure, 2 usage/input).
+//! The CLI never computes: it calls the library and hands results to `report`.
+//!
+//! One file per subcommand (`linearize.rs`, `modes.rs`, ...), each with its `Args` struct and
+//! a `run(&Args) -> Result<String, Failure>`; adding a subcommand touches this file in three
+//! places only: the `mod` line, the `Command` variant and the `match` arm in [`run`].
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+use phugoid::aircraft::{self, Aircraft, Axes, Model};
+use phugoid::linear::{self, Form, ModelOptions, StateSet};
+use phugoid::report::Format;
+use phugoid::units::{Dimension, UnitSystem};
+
+mod linearize;
+mod modes;
+
+use linearize::LinearizeArgs;
+use modes::ModesArgs;
+
+/// Exit code for an analysis that could not be carried out.
+const EXIT_ANALYSIS: i32 = 1;
+/// Exit code for bad usage or bad input files.
+const EXIT_INPUT: i32 = 2;
+
+#[derive(Parser)]
+#[command(
+    name = "phugoid",
+    version,
+    about = "Aircraft flight dynamics from the command line: linear models, modes, transfer \
+             functions and flying qualities from TOML aircraft definitions.",
+    after_help = "Examples:\n  phugoid linearize aircraft/a4-skyhawk.toml\n  phugoid linearize \
+                  aircraft/a4-skyhawk.toml --states velocity --format csv\n\nAircraft file format: \
+                  docs/aircraft-format.md. Output shapes: docs/output.md."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Dimensional (or non-dimensional) longitudinal and lateral-directional A and B matrices.
+    #[command(after_help = "Examples:\n  \
+        phugoid linearize aircraft/a4-skyhawk.toml\n      \
+            A-4 matrices of Durham §10.1.1 and §10.2.1, states (u, alpha, q, theta), (beta, p, r, phi)\n  \
+        phugoid linearize aircraft/a4-skyhawk.toml --states velocity --units si\n      \
+            eqs. 8.11-8.12 in (u, w, q, theta), (v, p, r, phi), SI units\n  \
+        phugoid linearize aircraft/a4-skyhawk.toml --form nondimensional\n      \
+            eqs. 8.13-8.14, time in units of c/2V\n  \
+        phugoid linearize aircraft/a4-skyhawk.toml --format csv > a4.csv\n      \
+            one row per matrix entry (docs/output.md)")]
+    Linearize(LinearizeArgs),
+    /// Modes: eigenvalues, natural frequency, damping, periods, identification (Durham ch. 9-10).
+    #[command(after_help = "Examples:\n  \
+        phugoid modes aircraft/a4-skyhawk.toml\n      \
+            short period, phugoid, Dutch roll, roll, spiral (Durham Tables 10.1, 10.3)\n  \
+        phugoid modes aircraft/a4-skyhawk.toml --eigenvectors --scaled --sensitivity\n      \
+            eigenvectors with u/V, q c/2V, ... (§10.1.3) and the sensitivity matrix (eq. 9.13)\n  \
+        phugoid modes aircraft/a4-skyhawk.toml --approximations\n      \
+            §9.4.2 and literal (eqs. 10.1-10.6) approximations beside the exact roots\n  \
+        phugoid modes aircraft/a4-skyhawk.toml --model longitudinal --response 2 --duration 120 --format csv\n      \
+            time history of the phugoid alone (x(0) = Re v, eq. 9.8)\n  \
+        phugoid modes aircraft/m2-f2.toml --format json")]
+    Modes(ModesArgs),
+}
+
+/// Options shared by every command that reads an aircraft file.
+#[derive(Args)]
+pub struct ModelArgs {
+    /// Aircraft definition (TOML), e.g. aircraft/a4-skyhawk.toml.
+    pub file: PathBuf,
+    /// State variables: (u, alpha, q, theta)/(beta, p, r, phi) or (u, w, q, theta)/(v, p, r, phi).
+    #[arg(long, value_enum, default_value = "alpha-beta")]
+    pub states: StateSet,
+    /// Axis system of the output model (derivatives and states are transformed through the
+    /// reference angle of attack, `reference.alpha_deg`).
+    #[arg(long, value_enum, default_value = "stability")]
+    pub axes: Axes,
+    /// Output units for lengths and speeds; default: the aircraft file's unit system.
+    #[arg(long, value_enum)]
+    pub units: Option<UnitSystem>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+/// An error reported at the CLI edge, with its exit code.
+pub struct Failure {
+    pub code: i32,
+    pub message: String,
+}
+
+impl Failure {
+    pub fn input(e: impl std::fmt::Display) -> Self {
+        Failure {
+            code: EXIT_INPUT,
+            message: e.to_string(),
+        }
+    }
+    pub fn analysis(e: impl std::fmt::Display) -> Self {
+        Failure {
+            code: EXIT_ANALYSIS,
+            message: e.to_string(),
+        }
+    }
+}
+
+/// Parse arguments, run, and return the process exit code.
+pub fn run() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { EXIT_INPUT } else { 0 };
+        }
+    };
+    let result = match cli.command {
+        Command::Linearize(args) => linearize::run(&args),
+        Command::Modes(args) => modes::run(&args),
+    };
+    match result {
+        Ok(output) => {
+            let mut stdout = std::io::stdout().lock();
+            // A closed pipe (e.g. `| head`) is not an error worth reporting.
+            let _ = stdout.write_all(output.as_bytes());
+            let _ = stdout.flush();
+            0
+        }
+        Err(f) => {
+            eprintln!("error: {}", f.message);
+            f.code
+        }
+    }
+}
+
+/// Load an aircraft file, printing its load-time warnings on stderr.
+pub fn load_aircraft(path: &std::path::Path) -> Result<Aircraft, Failure> {
+    let aircraft = aircraft::load(path).map_err(Failure::input)?;
+    for w in &aircraft.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(aircraft)
+}
+
+/// The linear models requested by the common options, printing notes on stderr.
+pub fn prepared_models(
+    aircraft: &Aircraft,
+    args: &ModelArgs,
+    form: Form,
+) -> Result<Vec<linear::StateSpace>, Failure> {
+    let opts = ModelOptions {
+        states: args.states,
+        axes: args.axes,
+        form,
+        units: args.units,
+    };
+    let prepared = linear::prepare_models(aircraft, &opts).map_err(Failure::analysis)?;
+    for n in &prepared.notes {
+        eprintln!("note: {n}");
+    }
+    Ok(prepared.models)
+}
+
+/// One-line description of the flight condition, in the output units.
+pub fn flight_condition_line(aircraft: &Aircraft, units: UnitSystem) -> String {
+    match &aircraft.model {
+        Model::StateSpace(_) => format!("{} (state-space model as given)", aircraft.name),
+        Model::Derivatives(ac) => {
+            let r = &ac.reference;
+            format!(
+                "{}: Mach {:.3}, h = {:.0} {}, V = {:.1} {}, rho = {:.5e} {}, gamma = {:.2} deg",
+                aircraft.name,
+                r.mach,
+                units.value_from_si(r.altitude_m, Dimension::Length),
+                units.symbol(Dimension::Length),
+                units.value_from_si(r.airspeed_m_s, Dimension::Speed),
+                units.symbol(Dimension::Speed),
+                units.value_from_si(r.density_kg_m3, Dimension::Density),
+                units.symbol(Dimension::Density),
+                r.gamma_rad.to_degrees()
+            )
+        }
+    }
+}

@@ -1,0 +1,196 @@
+//! `phugoid modes`: eigen-analysis, mode identification and approximations.
+
+use clap::Args;
+use serde::Serialize;
+
+use super::{Failure, ModelArgs, flight_condition_line, load_aircraft, prepared_models};
+use phugoid::aircraft::Model;
+use phugoid::linear::Form;
+use phugoid::report::{self, Format};
+use phugoid::units::{Dimension, UnitSystem};
+
+#[derive(Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Analyse only the model with this name (e.g. longitudinal, lateral).
+    #[arg(long)]
+    model_name: Option<String>,
+    /// Show the eigenvectors (largest entry 1) in rectangular and polar form.
+    #[arg(long)]
+    eigenvectors: bool,
+    /// Scale the eigenvector states as in Durham §10.1.3 (u/V, q c/2V, p b/2V, r b/2V).
+    #[arg(long)]
+    scaled: bool,
+    /// Show the modal sensitivity matrix (Durham eq. 9.13, rows normalized).
+    #[arg(long)]
+    sensitivity: bool,
+    /// Show mode approximations (§9.4.2 numerical, eqs. 10.1-10.6 literal) beside the exact roots.
+    #[arg(long)]
+    approximations: bool,
+    /// Initial-condition response (eq. 9.8): a mode number (x(0) = Re v of that mode) or
+    /// x(0) as comma-separated values in the model's units, e.g. 0,0.01,0,0.
+    #[arg(long, value_name = "MODE|x0", allow_hyphen_values = true)]
+    response: Option<String>,
+    /// Duration of the response, in the model's time unit.
+    #[arg(long, default_value_t = 10.0)]
+    duration: f64,
+    /// Time step of the response.
+    #[arg(long, default_value_t = 0.05)]
+    dt: f64,
+}
+
+#[derive(Serialize)]
+struct ModesModelJson {
+    analysis: phugoid::modes::ModalAnalysis,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    approximations: Vec<phugoid::modes::Approximation>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    response: Option<phugoid::modes::Response>,
+}
+
+#[derive(Serialize)]
+struct ModesJson<'a> {
+    aircraft: &'a str,
+    source: Option<&'a str>,
+    units: UnitSystem,
+    models: Vec<ModesModelJson>,
+}
+
+pub fn run(args: &ModesArgs) -> Result<String, Failure> {
+    use phugoid::modes::{self, InitialCondition};
+    let aircraft = load_aircraft(&args.model.file)?;
+    let units = args.model.units.unwrap_or(aircraft.units);
+    let mut models = prepared_models(&aircraft, &args.model, Form::Dimensional)?;
+    if let Some(name) = &args.model_name {
+        models.retain(|m| &m.name == name);
+        if models.is_empty() {
+            return Err(Failure::input(format!(
+                "no model named {name:?} in the file"
+            )));
+        }
+    }
+    let start = match args.response.as_deref() {
+        None => None,
+        Some(text) => Some(match text.trim().parse::<usize>() {
+            Ok(n) => InitialCondition::Mode(n),
+            Err(_) => InitialCondition::State(
+                text.split(',')
+                    .map(|v| v.trim().parse::<f64>())
+                    .collect::<Result<Vec<f64>, _>>()
+                    .map_err(|e| Failure::input(format!("--response {text:?}: {e}")))?,
+            ),
+        }),
+    };
+    let (scaling, literal) = match &aircraft.model {
+        Model::Derivatives(ac) => (
+            Some(modes::Scaling {
+                airspeed: units.value_from_si(ac.reference.airspeed_m_s, Dimension::Speed),
+                chord: Some(units.value_from_si(ac.geometry.chord_m, Dimension::Length)),
+                span: Some(units.value_from_si(ac.geometry.span_m, Dimension::Length)),
+            }),
+            Some(modes::literal_inputs(ac)),
+        ),
+        Model::StateSpace(_) => (None, None),
+    };
+    if args.scaled && scaling.is_none() {
+        eprintln!(
+            "note: --scaled needs the airspeed, chord and span of a derivative model; eigenvectors are unscaled"
+        );
+    }
+    let scaling = scaling.filter(|_| args.scaled);
+    let mut tables: Vec<Vec<phugoid::report::DataTable>> = vec![Vec::new(); 5];
+    let mut json = Vec::new();
+    for ss in &models {
+        let analysis = modes::analyze(ss).map_err(Failure::analysis)?;
+        for w in &analysis.warnings {
+            eprintln!("warning: {}", w.message);
+        }
+        let mut approximations = Vec::new();
+        if args.approximations {
+            let (num, warns) = modes::numerical_approximations(ss, &analysis);
+            for w in &warns {
+                eprintln!("warning: {}", w.message);
+            }
+            approximations.extend(num);
+            if let Some((lon, lat)) = &literal
+                && ss.time_unit == "s"
+            {
+                let lit = match ss.name.as_str() {
+                    "longitudinal" => modes::literal_longitudinal(lon),
+                    "lateral" => modes::literal_lateral(lat),
+                    _ => None,
+                };
+                approximations.extend(modes::match_literal(&analysis, &lit.unwrap_or_default()));
+            }
+        }
+        let response = match &start {
+            Some(s) => {
+                let r = modes::initial_condition_response(ss, s, args.duration, args.dt)
+                    .map_err(Failure::input)?;
+                for w in &r.warnings {
+                    eprintln!("warning: {}", w.message);
+                }
+                Some(r)
+            }
+            None => None,
+        };
+        tables[0].push(modes::modes_table(&analysis));
+        if args.eigenvectors {
+            tables[1].push(modes::eigenvector_table(&analysis, scaling.as_ref()));
+        }
+        if args.sensitivity {
+            tables[2].push(modes::sensitivity_table(&analysis));
+        }
+        if args.approximations {
+            tables[3].push(modes::approximation_table(&analysis, &approximations));
+        }
+        if let Some(r) = &response {
+            tables[4].push(modes::response_table(r));
+        }
+        json.push(ModesModelJson {
+            analysis,
+            approximations,
+            response,
+        });
+    }
+    match args.model.format {
+        Format::Table => {
+            let heading = flight_condition_line(&aircraft, units);
+            let all: Vec<_> = tables.into_iter().flatten().collect();
+            Ok(format!("{heading}\n\n{}", report::render_tables(&all)))
+        }
+        Format::Csv => {
+            // One flat table: the modes, or the single detail table asked for.
+            let detail: Vec<usize> = (1..5).filter(|&i| !tables[i].is_empty()).collect();
+            let pick = match detail.as_slice() {
+                [] => 0,
+                [one] => *one,
+                _ => {
+                    return Err(Failure::input(
+                        "--format csv writes one table: choose one of --eigenvectors, \
+                         --sensitivity, --approximations, --response",
+                    ));
+                }
+            };
+            let group = &tables[pick];
+            let mut flat = group[0].clone();
+            for t in &group[1..] {
+                if t.columns != flat.columns {
+                    return Err(Failure::input(
+                        "the models have different states: use --model-name to choose one for CSV",
+                    ));
+                }
+                flat.rows.extend(t.rows.iter().cloned());
+            }
+            report::render_csv(&flat).map_err(Failure::analysis)
+        }
+        Format::Json => report::render_json(&ModesJson {
+            aircraft: &aircraft.name,
+            source: aircraft.source.as_deref(),
+            units,
+            models: json,
+        })
+        .map_err(Failure::analysis),
+    }
+}
