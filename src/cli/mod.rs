@@ -16,9 +16,11 @@ use phugoid::linear::{self, Form, ModelOptions, StateSet};
 use phugoid::report::Format;
 use phugoid::units::{Dimension, UnitSystem};
 
+mod flying_qualities;
 mod linearize;
 mod modes;
 
+use flying_qualities::FlyingQualitiesArgs;
 use linearize::LinearizeArgs;
 use modes::ModesArgs;
 
@@ -67,6 +69,15 @@ enum Command {
             time history of the phugoid alone (x(0) = Re v, eq. 9.8)\n  \
         phugoid modes aircraft/m2-f2.toml --format json")]
     Modes(ModesArgs),
+    /// MIL-F-8785C flying-qualities Levels (with MIL-STD-1797A differences), Durham ch. 11.
+    #[command(after_help = "Examples:\n  \
+        phugoid flying-qualities aircraft/a4-skyhawk.toml --class IV --phase GA\n      \
+            Durham ch. 11 problem 1: every criterion the data allow, with Levels and margins\n  \
+        phugoid flying-qualities aircraft/m2-f2.toml --class IV --category B --airspeed 450\n      \
+            a state-space file (airspeed needed for n/alpha)\n  \
+        phugoid flying-qualities aircraft/a4-skyhawk.toml --class IV --phase GA --require-level 1 --format csv\n      \
+            for CI: exit code 1 when any criterion is worse than Level 1")]
+    FlyingQualities(FlyingQualitiesArgs),
 }
 
 /// Options shared by every command that reads an aircraft file.
@@ -121,6 +132,7 @@ pub fn run() -> i32 {
     let result = match cli.command {
         Command::Linearize(args) => linearize::run(&args),
         Command::Modes(args) => modes::run(&args),
+        Command::FlyingQualities(args) => flying_qualities::run(&args),
     };
     match result {
         Ok(output) => {

@@ -1,0 +1,123 @@
+//! `phugoid flying-qualities`: MIL-F-8785C (and MIL-STD-1797A) Levels of a linear model.
+
+use clap::Args;
+use serde::Serialize;
+
+use super::{Failure, load_aircraft};
+use phugoid::quality::{
+    self, Assessment, Category, Class, FlightData, FlightPhase, Level, Mission, Request,
+    SpeedRange, Standard,
+};
+use phugoid::report::{self, Format};
+use phugoid::units::Dimension;
+
+#[derive(Args)]
+pub struct FlyingQualitiesArgs {
+    /// Aircraft definition (TOML), e.g. aircraft/a4-skyhawk.toml.
+    pub file: std::path::PathBuf,
+    /// Airplane class (MIL-F-8785C 1.3).
+    #[arg(long, value_enum, ignore_case = true)]
+    pub class: Class,
+    /// Flight Phase (sets the Category; CO and GA also select Class IV's Dutch roll row and
+    /// forbid a coupled roll-spiral mode).
+    #[arg(
+        long,
+        value_enum,
+        ignore_case = true,
+        required_unless_present = "category"
+    )]
+    pub phase: Option<FlightPhase>,
+    /// Flight Phase Category directly (A, B, C), instead of --phase.
+    #[arg(long, value_enum, ignore_case = true, conflicts_with = "phase")]
+    pub category: Option<Category>,
+    /// Which standard's numbers to apply.
+    #[arg(long, value_enum, ignore_case = true, default_value = "8785C")]
+    pub standard: Standard,
+    /// Speed range of the roll-performance tables (Class III and IV): VL, L, M, H.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub speed_range: Option<SpeedRange>,
+    /// True airspeed for state-space files (needed for n/α), in the file's units (ft/s or m/s).
+    #[arg(long)]
+    pub airspeed: Option<f64>,
+    /// Exit with code 1 if any criterion is worse than this Level (for CI scripts).
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
+    pub require_level: Option<u8>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+#[derive(Serialize)]
+struct Json<'a> {
+    aircraft: &'a str,
+    source: Option<&'a str>,
+    assessment: &'a Assessment,
+    measured: &'a FlightData,
+}
+
+pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
+    let aircraft = load_aircraft(&args.file)?;
+    let category = match (args.phase, args.category) {
+        (Some(p), _) => p.category(),
+        (None, Some(c)) => c,
+        (None, None) => return Err(Failure::input("give --phase or --category")),
+    };
+    let airspeed_m_s = args
+        .airspeed
+        .map(|v| aircraft.units.value_to_si(v, Dimension::Speed));
+    let request = Request {
+        mission: Mission {
+            standard: args.standard,
+            class: args.class,
+            category,
+            phase: args.phase,
+        },
+        speed_range: args.speed_range,
+        airspeed_m_s,
+    };
+    let (data, assessment) = quality::evaluate(&aircraft, &request).map_err(Failure::analysis)?;
+    let output = match args.format {
+        Format::Table => {
+            let mut t = quality::assessment_table(&assessment);
+            t.title = format!("{}: {}", aircraft.name, t.title);
+            let overall = assessment.overall.map_or("none evaluated", Level::name);
+            format!(
+                "{}\noverall: {overall} (worst over the evaluated criteria)\n",
+                report::render_tables(&[t])
+            )
+        }
+        Format::Csv => report::render_csv(&quality::assessment_table(&assessment))
+            .map_err(Failure::analysis)?,
+        Format::Json => report::render_json(&Json {
+            aircraft: &aircraft.name,
+            source: aircraft.source.as_deref(),
+            assessment: &assessment,
+            measured: &data,
+        })
+        .map_err(Failure::analysis)?,
+    };
+    if let Some(required) = args.require_level {
+        let failing: Vec<String> = assessment
+            .criteria
+            .iter()
+            .filter(|c| c.level.is_some_and(|l| l.number() > required))
+            .map(|c| {
+                format!(
+                    "{} {} ({})",
+                    c.paragraph,
+                    c.quantity,
+                    c.level.map_or("", Level::name)
+                )
+            })
+            .collect();
+        if !failing.is_empty() {
+            // The report still goes to stdout; the verdict to stderr, exit code 1.
+            print!("{output}");
+            return Err(Failure::analysis(format!(
+                "worse than Level {required}: {}",
+                failing.join(", ")
+            )));
+        }
+    }
+    Ok(output)
+}
