@@ -12,8 +12,11 @@ fn main() {
 }
 
 fn a4_text() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/aircraft/a4-skyhawk.toml"))
-        .expect("A-4 file")
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/aircraft/a4-skyhawk.toml"
+    ))
+    .expect("A-4 file")
 }
 
 /// Parse, validate and convert the A-4 file (what every command does first).
