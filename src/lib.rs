@@ -8,9 +8,11 @@
 pub mod aero;
 pub mod aircraft;
 pub mod atmosphere;
+pub mod dynamics;
 pub mod eigen;
 pub mod linear;
 pub mod modes;
 pub mod quality;
 pub mod report;
+pub mod tables;
 pub mod units;

@@ -9,9 +9,14 @@ use phugoid::aircraft::{self, Model};
 fn every_bundled_aircraft_loads_and_cites_its_source() {
     for entry in std::fs::read_dir(repo_path("aircraft")).unwrap() {
         let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue; // e.g. aircraft/f16/, the F-16's CSV tables
+        }
         let ac = aircraft::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
-            ac.source.as_deref().is_some_and(|s| s.contains("Durham")),
+            ac.source
+                .as_deref()
+                .is_some_and(|s| s.contains("Durham") || s.contains("Stevens")),
             "{}",
             path.display()
         );

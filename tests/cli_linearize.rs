@@ -150,7 +150,17 @@ fn help_has_examples() {
 fn every_bundled_aircraft_linearizes() {
     for entry in std::fs::read_dir(repo_path("aircraft")).unwrap() {
         let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue; // e.g. aircraft/f16/, the F-16's CSV tables
+        }
         let p = path.to_string_lossy().into_owned();
+        if p.ends_with("f16.toml") {
+            // A nonlinear model only: linearize says how to get a linear model (trim first).
+            let (code, out, err) = run(&["linearize", &p]);
+            assert_eq!(code, 2, "{err}");
+            assert!(out.is_empty() && err.contains("phugoid trim"), "{err}");
+            continue;
+        }
         for format in ["table", "csv", "json"] {
             let (code, out, err) = run(&["linearize", &p, "--format", format]);
             assert_eq!(code, 0, "{p} {format}: {err}");

@@ -339,7 +339,10 @@ fn bad_usage_exits_2() {
 fn no_input_panics() {
     let mut texts = Vec::new();
     for entry in std::fs::read_dir(repo_path("aircraft")).unwrap() {
-        texts.push(std::fs::read_to_string(entry.unwrap().path()).unwrap());
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            texts.push(std::fs::read_to_string(path).unwrap());
+        }
     }
     let check = |text: &str| {
         if let Ok(ac) = phugoid::aircraft::parse("fuzz.toml", text) {

@@ -6,7 +6,10 @@
 //! The format is documented key by key in docs/aircraft-format.md.
 
 mod diagnostic;
+mod nonlinear;
 mod schema;
+
+pub use nonlinear::from_derivatives;
 
 pub use diagnostic::Diagnostic;
 pub use schema::Axes;
@@ -171,6 +174,10 @@ pub struct Aircraft {
     /// The unit system the file was written in (the default output units).
     pub units: UnitSystem,
     pub model: Model,
+    /// The nonlinear model (`[nonlinear]` section, or the derivative model used as a global
+    /// model about its reference), for trim and numerical linearization. `None` for
+    /// state-space files.
+    pub nonlinear: Option<crate::dynamics::NonlinearModel>,
     /// Non-fatal observations made while loading (e.g. a reference that is not a steady state).
     pub warnings: Vec<String>,
 }
@@ -350,10 +357,22 @@ impl<'a> Context<'a> {
         }
     }
 
-    fn build(&self, file: FileSchema) -> Checked<Aircraft> {
+    fn build(&self, mut file: FileSchema) -> Checked<Aircraft> {
         let units = file.units;
         let mut warnings = Vec::new();
         let has_derivative_sections = file.derivatives.is_some();
+        let mut nonlinear = match file.nonlinear.take() {
+            Some(nl) => {
+                if file.state_space.is_some() {
+                    return Err(self.error(
+                        key_span_of(self.doc.get_ref(), &["nonlinear"]),
+                        "a file holds either [nonlinear] or [state_space.*] models, not both",
+                    ));
+                }
+                Some(self.nonlinear_model(units, nl, file.mass.as_ref(), file.geometry.as_ref())?)
+            }
+            None => None,
+        };
         let model = match (file.state_space, has_derivative_sections) {
             (Some(_), true) => {
                 return Err(self.error(
@@ -371,6 +390,7 @@ impl<'a> Context<'a> {
                 }
                 Model::StateSpace(self.state_space_models(models)?)
             }
+            (None, false) if nonlinear.is_some() => Model::StateSpace(Vec::new()),
             (None, true) => Model::Derivatives(Box::new(self.derivative_aircraft(
                 units,
                 file.axes.unwrap_or(Axes::Stability),
@@ -393,16 +413,28 @@ impl<'a> Context<'a> {
                 return Err(self.error(
                     Some(0..0),
                     "the file defines no model: add a [derivatives] table (with [mass], \
-                     [geometry] and [reference]) or one or more [state_space.NAME] tables",
+                     [geometry] and [reference]), a [nonlinear] section, or one or more \
+                     [state_space.NAME] tables",
                 ));
             }
         };
+        if nonlinear.is_none()
+            && let Model::Derivatives(ac) = &model
+        {
+            nonlinear = Some(from_derivatives(ac).map_err(|e| {
+                self.error_at(
+                    &["reference", "altitude"],
+                    format!("reference altitude: {e}"),
+                )
+            })?);
+        }
         Ok(Aircraft {
             name: file.name,
             description: file.description,
             source: file.source,
             units,
             model,
+            nonlinear,
             warnings,
         })
     }

@@ -35,6 +35,9 @@ pub struct FileSchema {
     /// and validated by the `orbital` module, not here.
     #[serde(default)]
     pub orbital: Option<toml::Value>,
+    /// Nonlinear model: build-up aerodynamics, propulsion, atmosphere (docs/aircraft-format.md).
+    #[serde(default)]
+    pub nonlinear: Option<super::nonlinear::NonlinearSchema>,
 }
 
 /// Axis system of the inertias and lateral-directional moment derivatives.

@@ -171,6 +171,13 @@ pub fn prepared_models(
         units: args.units,
     };
     let prepared = linear::prepare_models(aircraft, &opts).map_err(Failure::analysis)?;
+    if prepared.models.is_empty() && aircraft.nonlinear.is_some() {
+        return Err(Failure::input(format!(
+            "{} is a nonlinear model with no linear model of its own: trim it and linearize \
+             the trim with `phugoid trim FILE --linearize` (see `phugoid trim --help`)",
+            aircraft.name
+        )));
+    }
     for n in &prepared.notes {
         eprintln!("note: {n}");
     }

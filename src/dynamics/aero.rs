@@ -1,0 +1,366 @@
+//! Aerodynamic models of the nonlinear equations of motion: a build-up of breakpoint tables
+//! and state/control factors given as data (the format of the Stevens & Lewis F-16), and
+//! Durham's derivative model used as a global model about its reference.
+
+use serde::Serialize;
+
+use crate::tables::{Table, TableError};
+
+/// Everything an aerodynamic coefficient may depend on at one instant (SI, radians).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AirData {
+    /// True airspeed V (m/s).
+    pub airspeed_m_s: f64,
+    /// Angle of attack α = atan(w/u) (rad).
+    pub alpha_rad: f64,
+    /// Sideslip β = asin(v/V) (rad).
+    pub beta_rad: f64,
+    /// α̇ (rad/s).
+    pub alpha_dot_rad_s: f64,
+    /// Body rates p, q, r (rad/s).
+    pub p: f64,
+    pub q: f64,
+    pub r: f64,
+    /// Mach number.
+    pub mach: f64,
+    /// Geometric altitude (m).
+    pub altitude_m: f64,
+    /// Dynamic pressure q̄ = ½ρV² (Pa).
+    pub qbar_pa: f64,
+    /// Density (kg/m³).
+    pub density_kg_m3: f64,
+    /// Span b and chord c̄ (m), for the normalized rates.
+    pub span_m: f64,
+    pub chord_m: f64,
+}
+
+/// A variable that a table input or a term factor may name. Names carry their unit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Var {
+    AlphaRad,
+    AlphaDeg,
+    BetaRad,
+    BetaDeg,
+    AbsBetaRad,
+    AbsBetaDeg,
+    /// sign(β): +1 for β ≥ 0, −1 otherwise (for tables tabulated in |β| and odd in β).
+    SignBeta,
+    /// p̂ = p b/(2V).
+    Phat,
+    /// q̂ = q c̄/(2V).
+    Qhat,
+    /// r̂ = r b/(2V).
+    Rhat,
+    /// α̇̂ = α̇ c̄/(2V).
+    AlphaDotHat,
+    Mach,
+    AltitudeM,
+    AltitudeFt,
+    AirspeedMs,
+    AirspeedFts,
+    /// Control `i` (radians for surfaces, fraction for throttles) times `scale`.
+    Control {
+        index: usize,
+        scale: f64,
+    },
+}
+
+/// Names of the built-in variables, for documentation and did-you-mean suggestions.
+pub const VARIABLE_NAMES: [&str; 16] = [
+    "alpha_rad",
+    "alpha_deg",
+    "beta_rad",
+    "beta_deg",
+    "abs_beta_rad",
+    "abs_beta_deg",
+    "sign_beta",
+    "phat",
+    "qhat",
+    "rhat",
+    "alpha_dot_hat",
+    "mach",
+    "altitude_m",
+    "altitude_ft",
+    "airspeed_m_s",
+    "airspeed_ft_s",
+];
+
+impl Var {
+    /// The built-in variable with this name (controls are resolved by the loader).
+    pub fn builtin(name: &str) -> Option<Var> {
+        Some(match name {
+            "alpha_rad" => Var::AlphaRad,
+            "alpha_deg" => Var::AlphaDeg,
+            "beta_rad" => Var::BetaRad,
+            "beta_deg" => Var::BetaDeg,
+            "abs_beta_rad" => Var::AbsBetaRad,
+            "abs_beta_deg" => Var::AbsBetaDeg,
+            "sign_beta" => Var::SignBeta,
+            "phat" => Var::Phat,
+            "qhat" => Var::Qhat,
+            "rhat" => Var::Rhat,
+            "alpha_dot_hat" => Var::AlphaDotHat,
+            "mach" => Var::Mach,
+            "altitude_m" => Var::AltitudeM,
+            "altitude_ft" => Var::AltitudeFt,
+            "airspeed_m_s" => Var::AirspeedMs,
+            "airspeed_ft_s" => Var::AirspeedFts,
+            _ => return None,
+        })
+    }
+
+    /// Value of the variable.
+    pub fn value(self, a: &AirData, controls: &[f64]) -> f64 {
+        let v = a.airspeed_m_s;
+        match self {
+            Var::AlphaRad => a.alpha_rad,
+            Var::AlphaDeg => a.alpha_rad.to_degrees(),
+            Var::BetaRad => a.beta_rad,
+            Var::BetaDeg => a.beta_rad.to_degrees(),
+            Var::AbsBetaRad => a.beta_rad.abs(),
+            Var::AbsBetaDeg => a.beta_rad.abs().to_degrees(),
+            Var::SignBeta => {
+                if a.beta_rad >= 0.0 {
+                    1.0
+                } else {
+                    -1.0
+                }
+            }
+            Var::Phat => a.p * a.span_m / (2.0 * v),
+            Var::Qhat => a.q * a.chord_m / (2.0 * v),
+            Var::Rhat => a.r * a.span_m / (2.0 * v),
+            Var::AlphaDotHat => a.alpha_dot_rad_s * a.chord_m / (2.0 * v),
+            Var::Mach => a.mach,
+            Var::AltitudeM => a.altitude_m,
+            Var::AltitudeFt => a.altitude_m / crate::units::FOOT,
+            Var::AirspeedMs => v,
+            Var::AirspeedFts => v / crate::units::FOOT,
+            Var::Control { index, scale } => controls.get(index).copied().unwrap_or(0.0) * scale,
+        }
+    }
+}
+
+/// A table with the variables feeding its inputs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BoundTable {
+    pub table: Table,
+    pub inputs: Vec<Var>,
+}
+
+impl BoundTable {
+    /// Evaluate with the inputs taken from the air data and controls.
+    pub fn eval(&self, a: &AirData, controls: &[f64]) -> Result<f64, TableError> {
+        let mut x = [0.0; 8];
+        let d = self.inputs.len().min(8);
+        for (k, var) in self.inputs.iter().take(8).enumerate() {
+            x[k] = var.value(a, controls);
+        }
+        if self.inputs.len() > 8 {
+            let xs: Vec<f64> = self.inputs.iter().map(|v| v.value(a, controls)).collect();
+            return self.table.eval(&xs);
+        }
+        self.table.eval(&x[..d])
+    }
+}
+
+/// One term of a coefficient: gain × Π factors × Π tables.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Term {
+    pub gain: f64,
+    pub factors: Vec<Var>,
+    /// Indices into [`BuildUp::tables`].
+    pub tables: Vec<usize>,
+}
+
+/// Axes of the force coefficients of a build-up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ForceAxes {
+    /// CX, CY, CZ along the body axes.
+    Body,
+    /// CD, CY, CL: drag and lift along and normal to the projection of the velocity on the
+    /// plane of symmetry (stability axes); CY along body y.
+    Stability,
+}
+
+/// Coefficients as sums of terms (index order CX|CD, CY, CZ|CL, Cl, Cm, Cn).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BuildUp {
+    pub tables: Vec<BoundTable>,
+    pub axes: ForceAxes,
+    /// Terms of the six coefficients; an empty list is a zero coefficient.
+    pub coefficients: [Vec<Term>; 6],
+}
+
+/// The six coefficients in body axes, moments about the moment reference point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BodyCoefficients {
+    pub cx: f64,
+    pub cy: f64,
+    pub cz: f64,
+    pub c_roll: f64,
+    pub cm: f64,
+    pub cn: f64,
+}
+
+impl BuildUp {
+    /// Whether any term depends on α̇ (then the equations of motion are implicit in α̇).
+    pub fn uses_alpha_dot(&self) -> bool {
+        let uses = |v: &Var| *v == Var::AlphaDotHat;
+        self.coefficients
+            .iter()
+            .flatten()
+            .any(|t| t.factors.iter().any(uses))
+            || self.tables.iter().any(|t| t.inputs.iter().any(uses))
+    }
+
+    /// Evaluate the build-up and express it in body axes.
+    pub fn coefficients(
+        &self,
+        a: &AirData,
+        controls: &[f64],
+    ) -> Result<BodyCoefficients, TableError> {
+        let mut c = [0.0; 6];
+        let mut table_values: [Option<f64>; 32] = [None; 32];
+        for (k, terms) in self.coefficients.iter().enumerate() {
+            let mut sum = 0.0;
+            for term in terms {
+                let mut v = term.gain;
+                for f in &term.factors {
+                    v *= f.value(a, controls);
+                }
+                if v == 0.0 {
+                    continue;
+                }
+                for &ti in &term.tables {
+                    let tv = match table_values.get(ti).copied().flatten() {
+                        Some(x) => x,
+                        None => {
+                            let x = self.tables[ti].eval(a, controls)?;
+                            if ti < table_values.len() {
+                                table_values[ti] = Some(x);
+                            }
+                            x
+                        }
+                    };
+                    v *= tv;
+                }
+                sum += v;
+            }
+            c[k] = sum;
+        }
+        let (cx, cz) = match self.axes {
+            ForceAxes::Body => (c[0], c[2]),
+            ForceAxes::Stability => {
+                let (s, co) = a.alpha_rad.sin_cos();
+                let (cd, cl) = (c[0], c[2]);
+                (-cd * co + cl * s, -cd * s - cl * co)
+            }
+        };
+        Ok(BodyCoefficients {
+            cx,
+            cy: c[1],
+            cz,
+            c_roll: c[3],
+            cm: c[4],
+            cn: c[5],
+        })
+    }
+}
+
+/// Durham's non-dimensional derivative model as a global nonlinear model: every coefficient
+/// is its reference value plus the derivatives times the departures from the reference
+/// (Durham eq. 6.3 dependencies, app. A), with the body axes of the nonlinear model taken as
+/// the reference stability axes (α = 0 at reference). Lift and drag act in the current
+/// stability axes; CY, Cl, Cn are about the body (reference stability) axes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DerivativeAero {
+    pub d: crate::aero::Derivatives,
+    pub cl_ref: f64,
+    pub cd_ref: f64,
+    pub mach_ref: f64,
+    /// Control indices of pitch, roll and yaw (δ_m, δ_ℓ, δ_n) in the control vector.
+    pub pitch: Option<usize>,
+    pub roll: Option<usize>,
+    pub yaw: Option<usize>,
+}
+
+impl DerivativeAero {
+    /// Body-axis coefficients (moments about the c.g., which is the reference point).
+    pub fn coefficients(&self, a: &AirData, controls: &[f64]) -> BodyCoefficients {
+        let d = &self.d;
+        let u = |i: Option<usize>| i.and_then(|i| controls.get(i).copied()).unwrap_or(0.0);
+        let (dm, dl, dn) = (u(self.pitch), u(self.roll), u(self.yaw));
+        let v = a.airspeed_m_s;
+        let alpha = a.alpha_rad;
+        let beta = a.beta_rad;
+        let c2v = a.chord_m / (2.0 * v);
+        let b2v = a.span_m / (2.0 * v);
+        let ad = a.alpha_dot_rad_s * c2v;
+        let qh = a.q * c2v;
+        let (ph, rh) = (a.p * b2v, a.r * b2v);
+        let dmach = a.mach - self.mach_ref;
+        let cl = self.cl_ref
+            + d.cl_alpha * alpha
+            + d.cl_alpha_dot * ad
+            + d.cl_q * qh
+            + d.cl_mach * dmach
+            + d.cl_dm * dm;
+        let cd = self.cd_ref + d.cd_alpha * alpha + d.cd_mach * dmach + d.cd_dm * dm;
+        let cm = d.cm_alpha * alpha
+            + d.cm_alpha_dot * ad
+            + d.cm_q * qh
+            + d.cm_mach * dmach
+            + d.cm_dm * dm;
+        let cy = d.cy_beta * beta + d.cy_p * ph + d.cy_r * rh + d.cy_dl * dl + d.cy_dn * dn;
+        let c_roll = d.c_roll_beta * beta
+            + d.c_roll_p * ph
+            + d.c_roll_r * rh
+            + d.c_roll_dl * dl
+            + d.c_roll_dn * dn;
+        let cn = d.cn_beta * beta + d.cn_p * ph + d.cn_r * rh + d.cn_dl * dl + d.cn_dn * dn;
+        let (s, c) = alpha.sin_cos();
+        BodyCoefficients {
+            cx: -cd * c + cl * s,
+            cy,
+            cz: -cd * s - cl * c,
+            c_roll,
+            cm,
+            cn,
+        }
+    }
+
+    /// Whether α̇ enters (C_Lα̇ or C_mα̇ non-zero).
+    pub fn uses_alpha_dot(&self) -> bool {
+        self.d.cl_alpha_dot != 0.0 || self.d.cm_alpha_dot != 0.0
+    }
+}
+
+/// An aerodynamic model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AeroModel {
+    BuildUp(BuildUp),
+    Derivatives(DerivativeAero),
+}
+
+impl AeroModel {
+    pub fn uses_alpha_dot(&self) -> bool {
+        match self {
+            AeroModel::BuildUp(b) => b.uses_alpha_dot(),
+            AeroModel::Derivatives(d) => d.uses_alpha_dot(),
+        }
+    }
+
+    pub fn coefficients(
+        &self,
+        a: &AirData,
+        controls: &[f64],
+    ) -> Result<BodyCoefficients, TableError> {
+        match self {
+            AeroModel::BuildUp(b) => b.coefficients(a, controls),
+            AeroModel::Derivatives(d) => Ok(d.coefficients(a, controls)),
+        }
+    }
+}

@@ -1,0 +1,426 @@
+//! Breakpoint tables of any dimension with multilinear interpolation (Durham §6.5) and a
+//! per-table edge policy, plus the reader for the CSV layout used by the bundled data.
+//!
+//! A table of `d` inputs holds breakpoints `x_k[0] < x_k[1] < …` for each input `k` and the
+//! values at every grid point, stored row-major (the last input varies fastest). Between
+//! breakpoints the value is the `2^d`-corner multilinear interpolant: with the cell
+//! `[x_k[i_k], x_k[i_k+1]]` and fraction `t_k = (x_k − x_k[i_k])/(x_k[i_k+1] − x_k[i_k])`,
+//! `f = Σ_corners Π_k (t_k or 1 − t_k) · f_corner` (Durham §6.5, the 1-D formula
+//! `f = f_i + t (f_{i+1} − f_i)` applied along each input in turn).
+//! Outside the breakpoints the [`Edge`] policy decides: clamp to the end value, extrapolate
+//! linearly from the end cell (Stevens & Lewis's table routines), or refuse.
+
+use serde::Serialize;
+
+/// What a table does when an input lies outside its breakpoints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Edge {
+    /// Hold the end value (t clamped to 0…1 in the end cell).
+    Clamp,
+    /// Extend the end cell's line (t < 0 or t > 1 in the end cell).
+    Linear,
+    /// Evaluation outside the breakpoints is an error.
+    Error,
+}
+
+impl Edge {
+    /// Parse the name used in aircraft files: `clamp`, `linear`, `error`.
+    pub fn from_name(name: &str) -> Option<Edge> {
+        match name {
+            "clamp" => Some(Edge::Clamp),
+            "linear" | "extrapolate" => Some(Edge::Linear),
+            "error" => Some(Edge::Error),
+            _ => None,
+        }
+    }
+}
+
+/// Why a table could not be built or evaluated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TableError {
+    #[error("table `{table}`: input {input} has no breakpoints")]
+    NoBreakpoints { table: String, input: usize },
+    #[error("table `{table}`: breakpoints of input {input} must increase strictly")]
+    NotIncreasing { table: String, input: usize },
+    #[error("table `{table}`: {got} values given, the breakpoints need {expected}")]
+    WrongSize {
+        table: String,
+        expected: usize,
+        got: usize,
+    },
+    #[error("table `{table}`: a value or breakpoint is not finite")]
+    NotFinite { table: String },
+    #[error("table `{table}` expects {expected} inputs, got {got}")]
+    WrongInputs {
+        table: String,
+        expected: usize,
+        got: usize,
+    },
+    #[error(
+        "table `{table}`: input {input} = {value} is outside the breakpoints {lo} … {hi} \
+         (edge policy `error`)"
+    )]
+    OutOfRange {
+        table: String,
+        input: usize,
+        value: f64,
+        lo: f64,
+        hi: f64,
+    },
+    #[error("table input {input} is not a finite number ({value})")]
+    InputNotFinite { input: usize, value: f64 },
+}
+
+/// A gridded table f(x_1, …, x_d).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table {
+    /// Name used in messages.
+    pub name: String,
+    /// Breakpoints of each input, strictly increasing.
+    pub breakpoints: Vec<Vec<f64>>,
+    /// Values at the grid points, row-major (last input fastest).
+    pub values: Vec<f64>,
+    /// Edge policy for every input.
+    pub edge: Edge,
+}
+
+impl Table {
+    /// Build and check a table.
+    pub fn new(
+        name: &str,
+        breakpoints: Vec<Vec<f64>>,
+        values: Vec<f64>,
+        edge: Edge,
+    ) -> Result<Table, TableError> {
+        let table = name.to_string();
+        let mut expected = 1usize;
+        for (k, bp) in breakpoints.iter().enumerate() {
+            if bp.is_empty() {
+                return Err(TableError::NoBreakpoints { table, input: k });
+            }
+            if bp.iter().any(|x| !x.is_finite()) {
+                return Err(TableError::NotFinite { table });
+            }
+            if bp.windows(2).any(|w| w[1] <= w[0]) {
+                return Err(TableError::NotIncreasing { table, input: k });
+            }
+            expected *= bp.len();
+        }
+        if values.len() != expected {
+            return Err(TableError::WrongSize {
+                table,
+                expected,
+                got: values.len(),
+            });
+        }
+        if values.iter().any(|x| !x.is_finite()) {
+            return Err(TableError::NotFinite { table });
+        }
+        Ok(Table {
+            name: table,
+            breakpoints,
+            values,
+            edge,
+        })
+    }
+
+    /// Number of inputs d.
+    pub fn dimension(&self) -> usize {
+        self.breakpoints.len()
+    }
+
+    /// Multilinear interpolation at `x` (one value per input), with the edge policy.
+    pub fn eval(&self, x: &[f64]) -> Result<f64, TableError> {
+        let d = self.breakpoints.len();
+        if x.len() != d {
+            return Err(TableError::WrongInputs {
+                table: self.name.clone(),
+                expected: d,
+                got: x.len(),
+            });
+        }
+        // Cell index and fraction per input; at most 8 inputs on the stack.
+        const MAX_D: usize = 8;
+        if d > MAX_D {
+            return self.eval_general(x);
+        }
+        let mut idx = [0usize; MAX_D];
+        let mut frac = [0f64; MAX_D];
+        let mut single = [false; MAX_D];
+        for k in 0..d {
+            let (i, t, one) = self.locate(k, x[k])?;
+            idx[k] = i;
+            frac[k] = t;
+            single[k] = one;
+        }
+        // Strides of the row-major layout.
+        let mut stride = [1usize; MAX_D];
+        for k in (0..d.saturating_sub(1)).rev() {
+            stride[k] = stride[k + 1] * self.breakpoints[k + 1].len();
+        }
+        let mut sum = 0.0;
+        for corner in 0..(1usize << d) {
+            let mut w = 1.0;
+            let mut offset = 0;
+            let mut skip = false;
+            for k in 0..d {
+                let hi = (corner >> k) & 1 == 1;
+                if single[k] {
+                    if hi {
+                        skip = true;
+                        break;
+                    }
+                    offset += idx[k] * stride[k];
+                    continue;
+                }
+                w *= if hi { frac[k] } else { 1.0 - frac[k] };
+                offset += (idx[k] + usize::from(hi)) * stride[k];
+            }
+            if !skip && w != 0.0 {
+                sum += w * self.values[offset];
+            }
+        }
+        Ok(sum)
+    }
+
+    fn eval_general(&self, x: &[f64]) -> Result<f64, TableError> {
+        let d = self.breakpoints.len();
+        let mut cells = Vec::with_capacity(d);
+        for (k, &xk) in x.iter().enumerate() {
+            cells.push(self.locate(k, xk)?);
+        }
+        let mut stride = vec![1usize; d];
+        for k in (0..d - 1).rev() {
+            stride[k] = stride[k + 1] * self.breakpoints[k + 1].len();
+        }
+        let mut sum = 0.0;
+        'corner: for corner in 0..(1usize << d) {
+            let mut w = 1.0;
+            let mut offset = 0;
+            for (k, &(i, t, one)) in cells.iter().enumerate() {
+                let hi = (corner >> k) & 1 == 1;
+                if one {
+                    if hi {
+                        continue 'corner;
+                    }
+                    offset += i * stride[k];
+                    continue;
+                }
+                w *= if hi { t } else { 1.0 - t };
+                offset += (i + usize::from(hi)) * stride[k];
+            }
+            sum += w * self.values[offset];
+        }
+        Ok(sum)
+    }
+
+    /// Cell (lower index), fraction and "single breakpoint" flag of input `k` at `x`.
+    fn locate(&self, k: usize, x: f64) -> Result<(usize, f64, bool), TableError> {
+        if !x.is_finite() {
+            return Err(TableError::InputNotFinite { input: k, value: x });
+        }
+        let bp = &self.breakpoints[k];
+        let n = bp.len();
+        if n == 1 {
+            return Ok((0, 0.0, true));
+        }
+        let (lo, hi) = (bp[0], bp[n - 1]);
+        if (x < lo || x > hi) && self.edge == Edge::Error {
+            return Err(TableError::OutOfRange {
+                table: self.name.clone(),
+                input: k,
+                value: x,
+                lo,
+                hi,
+            });
+        }
+        // Index of the cell: the last i with bp[i] <= x, limited to 0..=n-2.
+        let i = match bp.partition_point(|&b| b <= x) {
+            0 => 0,
+            p => (p - 1).min(n - 2),
+        };
+        let mut t = (x - bp[i]) / (bp[i + 1] - bp[i]);
+        if self.edge == Edge::Clamp {
+            t = t.clamp(0.0, 1.0);
+        }
+        Ok((i, t, false))
+    }
+}
+
+/// A 2-D grid read from CSV: the header row holds the column breakpoints after a label
+/// cell, each further row a row label (breakpoint or name) followed by values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CsvGrid {
+    /// The header's first cell, e.g. `de_deg\alpha_deg`.
+    pub corner: String,
+    /// Column breakpoints (header row after the first cell).
+    pub columns: Vec<f64>,
+    /// Row labels as written.
+    pub row_labels: Vec<String>,
+    /// Values, one vector per row.
+    pub rows: Vec<Vec<f64>>,
+}
+
+/// Why a CSV grid could not be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CsvGridError {
+    #[error("line {line}: {message}")]
+    Line { line: usize, message: String },
+    #[error("no header row")]
+    Empty,
+}
+
+/// Parse the CSV grid layout: `#` comment lines and blank lines are skipped; the first other
+/// line is the header `corner,c1,c2,…`; then `label,v1,v2,…` rows with as many values as
+/// columns.
+pub fn parse_csv_grid(text: &str) -> Result<CsvGrid, CsvGridError> {
+    let mut header: Option<(String, Vec<f64>)> = None;
+    let mut row_labels = Vec::new();
+    let mut rows = Vec::new();
+    for (n, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let parse = |s: &str| -> Result<f64, CsvGridError> {
+            s.parse::<f64>().map_err(|_| CsvGridError::Line {
+                line: n + 1,
+                message: format!("`{s}` is not a number"),
+            })
+        };
+        match &header {
+            None => {
+                let cols = cells[1..]
+                    .iter()
+                    .map(|c| parse(c))
+                    .collect::<Result<Vec<_>, _>>()?;
+                if cols.is_empty() {
+                    return Err(CsvGridError::Line {
+                        line: n + 1,
+                        message: "the header row has no column breakpoints".to_string(),
+                    });
+                }
+                header = Some((cells[0].to_string(), cols));
+            }
+            Some((_, cols)) => {
+                if cells.len() != cols.len() + 1 {
+                    return Err(CsvGridError::Line {
+                        line: n + 1,
+                        message: format!(
+                            "{} values, the header has {} columns",
+                            cells.len() - 1,
+                            cols.len()
+                        ),
+                    });
+                }
+                row_labels.push(cells[0].to_string());
+                rows.push(
+                    cells[1..]
+                        .iter()
+                        .map(|c| parse(c))
+                        .collect::<Result<Vec<_>, _>>()?,
+                );
+            }
+        }
+    }
+    let (corner, columns) = header.ok_or(CsvGridError::Empty)?;
+    Ok(CsvGrid {
+        corner,
+        columns,
+        row_labels,
+        rows,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn t2(edge: Edge) -> Table {
+        // f(x, y) = 1 + 2x + 3y + 4xy on a 3 × 2 grid: multilinear interpolation is exact.
+        let xs = vec![0.0, 1.0, 3.0];
+        let ys = vec![-1.0, 2.0];
+        let mut v = Vec::new();
+        for &x in &xs {
+            for &y in &ys {
+                v.push(1.0 + 2.0 * x + 3.0 * y + 4.0 * x * y);
+            }
+        }
+        Table::new("t", vec![xs, ys], v, edge).unwrap()
+    }
+
+    #[test]
+    fn bilinear_is_exact_for_bilinear_functions() {
+        let t = t2(Edge::Linear);
+        for (x, y) in [(0.5, 0.0), (2.0, 1.5), (3.0, 2.0), (0.0, -1.0)] {
+            let f = 1.0 + 2.0 * x + 3.0 * y + 4.0 * x * y;
+            assert!((t.eval(&[x, y]).unwrap() - f).abs() < 1e-12);
+        }
+        // Linear extrapolation continues the end cell: exact for this function too.
+        let f = 1.0 + 2.0 * 4.0 + 3.0 * 3.0 + 4.0 * 4.0 * 3.0;
+        assert!((t.eval(&[4.0, 3.0]).unwrap() - f).abs() < 1e-12);
+    }
+
+    #[test]
+    fn edge_policies_differ_outside() {
+        let clamp = t2(Edge::Clamp);
+        assert_eq!(
+            clamp.eval(&[5.0, 2.0]).unwrap(),
+            clamp.eval(&[3.0, 2.0]).unwrap()
+        );
+        let err = t2(Edge::Error);
+        assert!(matches!(
+            err.eval(&[-0.1, 0.0]),
+            Err(TableError::OutOfRange { input: 0, .. })
+        ));
+        assert!(err.eval(&[f64::NAN, 0.0]).is_err());
+    }
+
+    #[test]
+    fn one_dimensional_and_single_breakpoint() {
+        let t = Table::new("a", vec![vec![0.0, 10.0]], vec![1.0, 3.0], Edge::Linear).unwrap();
+        assert!((t.eval(&[2.5]).unwrap() - 1.5).abs() < 1e-15);
+        assert!((t.eval(&[-5.0]).unwrap() - 0.0).abs() < 1e-15);
+        let c = Table::new("c", vec![vec![1.0]], vec![7.0], Edge::Error).unwrap();
+        assert_eq!(c.eval(&[100.0]).unwrap(), 7.0);
+    }
+
+    #[test]
+    fn trilinear_is_exact_for_trilinear_functions() {
+        let f = |x: f64, y: f64, z: f64| 2.0 - x + 0.5 * y * z + x * y * z;
+        let (xs, ys, zs) = (vec![0.0, 1.0], vec![0.0, 2.0, 5.0], vec![-1.0, 1.0]);
+        let mut v = Vec::new();
+        for &x in &xs {
+            for &y in &ys {
+                for &z in &zs {
+                    v.push(f(x, y, z));
+                }
+            }
+        }
+        let t = Table::new("3d", vec![xs, ys, zs], v, Edge::Clamp).unwrap();
+        assert!((t.eval(&[0.3, 3.3, 0.2]).unwrap() - f(0.3, 3.3, 0.2)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_bad_tables() {
+        assert!(matches!(
+            Table::new("x", vec![vec![0.0, 0.0]], vec![1.0, 2.0], Edge::Clamp),
+            Err(TableError::NotIncreasing { .. })
+        ));
+        assert!(matches!(
+            Table::new("x", vec![vec![0.0, 1.0]], vec![1.0], Edge::Clamp),
+            Err(TableError::WrongSize { .. })
+        ));
+    }
+
+    #[test]
+    fn csv_grid_reads_the_reference_layout() {
+        let g = parse_csv_grid("# c\nde\\alpha,-10,0\n-24,1,2\n0,3,4\n").unwrap();
+        assert_eq!(g.columns, vec![-10.0, 0.0]);
+        assert_eq!(g.row_labels, vec!["-24", "0"]);
+        assert_eq!(g.rows[1], vec![3.0, 4.0]);
+        assert!(parse_csv_grid("a,1,2\nx,1\n").is_err());
+    }
+}
