@@ -19,10 +19,12 @@ use phugoid::units::{Dimension, UnitSystem};
 mod flying_qualities;
 mod linearize;
 mod modes;
+mod transfer;
 
 use flying_qualities::FlyingQualitiesArgs;
 use linearize::LinearizeArgs;
 use modes::ModesArgs;
+use transfer::TransferArgs;
 
 /// Exit code for an analysis that could not be carried out.
 const EXIT_ANALYSIS: i32 = 1;
@@ -78,6 +80,19 @@ enum Command {
         phugoid flying-qualities aircraft/a4-skyhawk.toml --class IV --phase GA --require-level 1 --format csv\n      \
             for CI: exit code 1 when any criterion is worse than Level 1")]
     FlyingQualities(FlyingQualitiesArgs),
+    /// Transfer functions, zeros, steady states, Bode, margins, time responses (Durham §9.5, §10.1.5, §10.2.5, app. D).
+    #[command(after_help = "Examples:\n  \
+        phugoid transfer aircraft/a4-skyhawk.toml --input throttle,elevator\n      \
+            the 8 longitudinal transfer functions of eq. 10.3, zeros, DC gains, cancellations\n  \
+        phugoid transfer aircraft/a4-skyhawk.toml --input elevator --steady-state -1deg\n      \
+            final-value steady states of §10.1.5 (with existence checks)\n  \
+        phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output nz,gamma --bode --format csv\n      \
+            Bode of derived outputs: freq_rad_s, mag_db, phase_deg\n  \
+        phugoid transfer aircraft/m2-f2.toml --combine ari=aileron-0.423*rudder --input ari --output p\n      \
+            eq. 12.40: roll rate per aileron-rudder interconnect (§12.2.4)\n  \
+        phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --response step --amplitude -1deg --duration 60 --format csv\n      \
+            step response by exact zero-order-hold discretization")]
+    Transfer(TransferArgs),
 }
 
 /// Options shared by every command that reads an aircraft file.
@@ -133,6 +148,7 @@ pub fn run() -> i32 {
         Command::Linearize(args) => linearize::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
+        Command::Transfer(args) => transfer::run(&args),
     };
     match result {
         Ok(output) => {

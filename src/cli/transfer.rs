@@ -1,0 +1,424 @@
+//! `phugoid transfer`: transfer functions, zeros, steady states, Bode, margins and time
+//! responses (Durham §9.5, §10.1.5, §10.2.5, app. D). Parsing and dispatch only: every
+//! number comes from `phugoid::transfer`.
+
+use clap::Args;
+use serde::Serialize;
+
+use super::{Failure, ModelArgs, flight_condition_line, load_aircraft, prepared_models};
+use phugoid::linear::{Form, StateSpace};
+use phugoid::report::{self, DataTable, Format};
+use phugoid::transfer::{self, Method, Options, SteadyState, TransferSet, faddeev, freq, time};
+use phugoid::units::UnitSystem;
+
+#[derive(Args)]
+pub struct TransferArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Analyse only the model with this name (e.g. longitudinal, lateral).
+    #[arg(long)]
+    model_name: Option<String>,
+    /// Input(s) to use (repeat or comma-separate); default: all. Models without any of
+    /// them are skipped, so `--input elevator` selects the longitudinal model.
+    #[arg(long, value_delimiter = ',')]
+    input: Vec<String>,
+    /// Output(s): state names, or gamma (theta - alpha), nz (normal load factor at the c.g.),
+    /// nz_pilot (at --pilot-x), hdot (rate of climb); default: every state.
+    #[arg(long, value_delimiter = ',')]
+    output: Vec<String>,
+    /// Add a geared input NAME = k1*input1 + k2*input2, e.g. the M2-F2 aileron-rudder
+    /// interconnect `ari=aileron-0.423*rudder` (Durham §12.2.4). Repeatable.
+    #[arg(long, value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    combine: Vec<String>,
+    /// How numerators and zeros are computed.
+    #[arg(long, value_enum, default_value = "state-space")]
+    method: Method,
+    /// Show complex pairs as (s^2 + 2 zeta wn s + wn^2) instead of (s + a ± jb).
+    #[arg(long)]
+    quadratic: bool,
+    /// Relative distance |z - p|/|p| below which a zero "nearly cancels" a mode.
+    #[arg(long, default_value_t = 0.1)]
+    cancellation_tol: f64,
+    /// Pilot station ahead of the c.g., in the output length unit (for nz_pilot).
+    #[arg(long, allow_hyphen_values = true)]
+    pilot_x: Option<f64>,
+    /// Reference airspeed in the output speed unit (needed by nz, hdot for state-space files).
+    #[arg(long)]
+    airspeed: Option<f64>,
+    /// Show the resolvent [sI - A]^-1 = C(s)/d(s) by Faddeev-LeVerrier (Durham app. D).
+    #[arg(long)]
+    resolvent: bool,
+    /// Steady states after a step of this size in each chosen input (final-value theorem),
+    /// in the input's unit or with a deg/rad suffix, e.g. 0.1 or -1deg.
+    #[arg(long, value_name = "SIZE", allow_hyphen_values = true)]
+    steady_state: Option<String>,
+    /// Bode magnitude (dB) and unwrapped phase (deg) on a log grid.
+    #[arg(long)]
+    bode: bool,
+    /// Gain and phase margins of each loop L = k g (negative feedback).
+    #[arg(long)]
+    margins: bool,
+    /// Loop gain k for --margins (e.g. -1 for a negative transfer function).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    loop_gain: f64,
+    /// Lowest frequency of the grid (rad per time unit); default: a decade below the roots.
+    #[arg(long)]
+    freq_min: Option<f64>,
+    /// Highest frequency of the grid; default: a decade above the roots.
+    #[arg(long)]
+    freq_max: Option<f64>,
+    /// Number of frequencies (log-spaced).
+    #[arg(long, default_value_t = 200)]
+    points: usize,
+    /// Time response: `step`, `impulse`, or a CSV file of input samples (header t,NAME,...).
+    #[arg(long, value_name = "step|impulse|FILE")]
+    response: Option<String>,
+    /// Size of the step or area of the impulse (input unit, or with a deg/rad suffix).
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    amplitude: String,
+    /// Duration of a step or impulse response, in the model's time unit.
+    #[arg(long, default_value_t = 10.0)]
+    duration: f64,
+    /// Time step of a step or impulse response.
+    #[arg(long, default_value_t = 0.05)]
+    dt: f64,
+    /// Limit an input of the time response: NAME=MIN:MAX in the input's unit. Repeatable.
+    #[arg(long, value_name = "NAME=MIN:MAX", allow_hyphen_values = true)]
+    limit: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct ModelJson {
+    transfer_functions: TransferSet,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    resolvent: Option<faddeev::ResolventJson>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    steady_states: Vec<SteadyState>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    bode: Vec<freq::FrequencyResponse>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    margins: Vec<freq::Margins>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    response: Option<time::TimeResponse>,
+}
+
+#[derive(Serialize)]
+struct TransferJson<'a> {
+    aircraft: &'a str,
+    source: Option<&'a str>,
+    units: UnitSystem,
+    models: Vec<ModelJson>,
+}
+
+fn parse_limit(text: &str) -> Result<(String, f64, f64), Failure> {
+    let bad = || {
+        Failure::input(format!(
+            "--limit {text:?}: expected NAME=MIN:MAX, e.g. elevator=-0.2:0.2"
+        ))
+    };
+    let (name, range) = text.split_once('=').ok_or_else(bad)?;
+    let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
+    let lo: f64 = lo.trim().parse().map_err(|_| bad())?;
+    let hi: f64 = hi.trim().parse().map_err(|_| bad())?;
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(Failure::input(format!(
+            "--limit {text:?}: need finite MIN < MAX"
+        )));
+    }
+    Ok((name.trim().to_string(), lo, hi))
+}
+
+pub fn run(args: &TransferArgs) -> Result<String, Failure> {
+    let aircraft = load_aircraft(&args.model.file)?;
+    let units = args.model.units.unwrap_or(aircraft.units);
+    let mut models = prepared_models(&aircraft, &args.model, Form::Dimensional)?;
+    if let Some(name) = &args.model_name {
+        models.retain(|m| &m.name == name);
+        if models.is_empty() {
+            return Err(Failure::input(format!(
+                "no model named {name:?} in the file"
+            )));
+        }
+    }
+    // Geared inputs go to every model that has all their terms.
+    for text in &args.combine {
+        let (name, terms) = transfer::parse_combination(text).map_err(Failure::input)?;
+        let mut used = false;
+        for m in models.iter_mut() {
+            if terms
+                .iter()
+                .all(|(t, _)| m.inputs.iter().any(|s| &s.name == t))
+            {
+                *m = transfer::with_combined_input(m, &name, &terms).map_err(Failure::input)?;
+                used = true;
+            }
+        }
+        if !used {
+            return Err(Failure::input(format!(
+                "--combine {text:?}: no model has all these inputs"
+            )));
+        }
+    }
+    let ctx = transfer::output_context(&aircraft, units, args.airspeed, args.pilot_x);
+    let opts = Options {
+        method: args.method,
+        cancellation_tol: args.cancellation_tol,
+    };
+    if !(args.cancellation_tol.is_finite() && args.cancellation_tol >= 0.0) {
+        return Err(Failure::input(
+            "--cancellation-tol must be finite and non-negative",
+        ));
+    }
+    let limits: Vec<(String, f64, f64)> = args
+        .limit
+        .iter()
+        .map(|l| parse_limit(l))
+        .collect::<Result<_, _>>()?;
+
+    // Which models, inputs and outputs.
+    let mut chosen: Vec<(StateSpace, Vec<usize>, Vec<transfer::Output>)> = Vec::new();
+    let mut inputs_seen = vec![false; args.input.len()];
+    let mut outputs_seen = vec![false; args.output.len()];
+    let mut last_output_error = None;
+    for m in &models {
+        if m.inputs.is_empty() {
+            continue;
+        }
+        let names: Vec<String> = args
+            .input
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| m.inputs.iter().any(|s| &s.name == *n))
+            .map(|(k, n)| {
+                inputs_seen[k] = true;
+                n.clone()
+            })
+            .collect();
+        if !args.input.is_empty() && names.is_empty() {
+            continue;
+        }
+        let inputs = transfer::select_inputs(m, &names).map_err(Failure::input)?;
+        let outputs = if args.output.is_empty() {
+            transfer::state_outputs(m)
+        } else {
+            let mut outs = Vec::new();
+            for (k, n) in args.output.iter().enumerate() {
+                match transfer::output(m, n, &ctx) {
+                    Ok(o) => {
+                        outputs_seen[k] = true;
+                        outs.push(o);
+                    }
+                    Err(e) => last_output_error = Some(e),
+                }
+            }
+            if outs.is_empty() {
+                continue;
+            }
+            outs
+        };
+        chosen.push((m.clone(), inputs, outputs));
+    }
+    if let Some(k) = inputs_seen.iter().position(|s| !s) {
+        let all: Vec<&str> = models
+            .iter()
+            .flat_map(|m| m.inputs.iter().map(|s| s.name.as_str()))
+            .collect();
+        return Err(Failure::input(format!(
+            "no model has an input named {:?} (inputs: {})",
+            args.input[k],
+            all.join(", ")
+        )));
+    }
+    if let Some(k) = outputs_seen.iter().position(|s| !s) {
+        return Err(match last_output_error {
+            Some(e) => Failure::input(format!("output {:?}: {e}", args.output[k])),
+            None => Failure::input(format!("no model has an output named {:?}", args.output[k])),
+        });
+    }
+    if chosen.is_empty() {
+        return Err(Failure::input(
+            "the file has no model with inputs: no transfer functions",
+        ));
+    }
+    if args.response.is_some() && chosen.len() > 1 {
+        return Err(Failure::input(
+            "--response needs one model: choose it with --input or --model-name",
+        ));
+    }
+
+    let mut tables: Vec<Vec<DataTable>> = vec![Vec::new(); 6];
+    let mut json = Vec::new();
+    for (ss, inputs, outputs) in &chosen {
+        let set =
+            transfer::transfer_functions(ss, inputs, outputs, &opts).map_err(Failure::analysis)?;
+        for w in &set.warnings {
+            eprintln!("warning: {w}");
+        }
+        tables[0].extend(transfer::transfer_tables(&set, args.quadratic));
+        let resolvent = if args.resolvent {
+            let r = faddeev::resolvent(&ss.a);
+            tables[1].push(transfer::resolvent_table(ss, &r));
+            Some(faddeev::ResolventJson {
+                model: ss.name.clone(),
+                states: ss.states.iter().map(|s| s.name.clone()).collect(),
+                numerators: (0..ss.n_states())
+                    .map(|i| (0..ss.n_states()).map(|j| r.entry(i, j)).collect())
+                    .collect(),
+                denominator: r.d.clone(),
+                residual: r.residual,
+            })
+        } else {
+            None
+        };
+        let mut steady_states = Vec::new();
+        if let Some(size) = &args.steady_state {
+            for &j in inputs {
+                let step =
+                    transfer::parse_amount(size, &ss.inputs[j].unit).map_err(Failure::input)?;
+                let s = transfer::steady_state(&set, &ss.inputs[j].name, step)
+                    .map_err(Failure::input)?;
+                for w in &s.warnings {
+                    eprintln!("warning: {w}");
+                }
+                steady_states.push(s);
+            }
+            tables[2].push(transfer::steady_state_table(&steady_states));
+        }
+        let fns: Vec<&transfer::TransferFunction> =
+            set.functions.iter().filter(|f| f.gain != 0.0).collect();
+        let (lo, hi) = freq::default_range(&fns);
+        let (lo, hi) = (args.freq_min.unwrap_or(lo), args.freq_max.unwrap_or(hi));
+        let mut bode = Vec::new();
+        if args.bode {
+            let grid = freq::log_grid(lo, hi, args.points).map_err(Failure::input)?;
+            for f in &fns {
+                bode.push(freq::bode(f, &grid).map_err(Failure::analysis)?);
+            }
+            tables[3].push(transfer::bode_table(&ss.name, &ss.time_unit, &bode));
+        }
+        let mut margins = Vec::new();
+        if args.margins {
+            freq::log_grid(lo, hi, 2).map_err(Failure::input)?;
+            for f in &fns {
+                margins.push(freq::margins(f, args.loop_gain, lo, hi).map_err(Failure::input)?);
+            }
+            tables[4].push(transfer::margins_table(&ss.name, &ss.time_unit, &margins));
+        }
+        let response = match &args.response {
+            None => None,
+            Some(kind) => {
+                let lim: Vec<Option<(f64, f64)>> = inputs
+                    .iter()
+                    .map(|&j| {
+                        limits
+                            .iter()
+                            .find(|(n, _, _)| *n == ss.inputs[j].name)
+                            .map(|&(_, lo, hi)| (lo, hi))
+                    })
+                    .collect();
+                if let Some((n, _, _)) = limits
+                    .iter()
+                    .find(|(n, _, _)| !inputs.iter().any(|&j| &ss.inputs[j].name == n))
+                {
+                    return Err(Failure::input(format!(
+                        "--limit: {n:?} is not a chosen input"
+                    )));
+                }
+                let excitation = match kind.as_str() {
+                    "step" | "impulse" => {
+                        if inputs.len() > 1 {
+                            return Err(Failure::input(format!(
+                                "--response {kind} drives one input: choose it with --input"
+                            )));
+                        }
+                        let a = transfer::parse_amount(&args.amplitude, &ss.inputs[inputs[0]].unit)
+                            .map_err(Failure::input)?;
+                        if kind == "step" {
+                            time::Excitation::Step(a)
+                        } else {
+                            time::Excitation::Impulse(a)
+                        }
+                    }
+                    path => {
+                        let text = std::fs::read_to_string(path)
+                            .map_err(|e| Failure::input(format!("--response {path}: {e}")))?;
+                        let chosen_inputs: Vec<_> =
+                            inputs.iter().map(|&j| ss.inputs[j].clone()).collect();
+                        let (t, u) = time::parse_input_csv(&text, &chosen_inputs)
+                            .map_err(|e| Failure::input(format!("{path}: {e}")))?;
+                        time::Excitation::Samples { t, u }
+                    }
+                };
+                let r = time::time_response(
+                    ss,
+                    inputs,
+                    outputs,
+                    &excitation,
+                    args.duration,
+                    args.dt,
+                    &lim,
+                )
+                .map_err(Failure::input)?;
+                for w in &r.warnings {
+                    eprintln!("warning: {w}");
+                }
+                tables[5].push(transfer::response_table(&r));
+                Some(r)
+            }
+        };
+        json.push(ModelJson {
+            transfer_functions: set,
+            resolvent,
+            steady_states,
+            bode,
+            margins,
+            response,
+        });
+    }
+
+    match args.model.format {
+        Format::Table => {
+            let heading = flight_condition_line(&aircraft, units);
+            let all: Vec<DataTable> = tables.into_iter().flatten().collect();
+            Ok(format!("{heading}\n\n{}", report::render_tables(&all)))
+        }
+        Format::Csv => {
+            let detail: Vec<usize> = (1..6).filter(|&i| !tables[i].is_empty()).collect();
+            let flat = match detail.as_slice() {
+                [] => transfer::transfer_csv(
+                    &json
+                        .iter()
+                        .map(|m| m.transfer_functions.clone())
+                        .collect::<Vec<_>>(),
+                ),
+                [one] => {
+                    let group = &tables[*one];
+                    let mut flat = group[0].clone();
+                    for t in &group[1..] {
+                        if t.columns != flat.columns {
+                            return Err(Failure::input(
+                                "the models have different columns: choose one with --model-name for CSV",
+                            ));
+                        }
+                        flat.rows.extend(t.rows.iter().cloned());
+                    }
+                    flat
+                }
+                _ => {
+                    return Err(Failure::input(
+                        "--format csv writes one table: choose one of --resolvent, --steady-state, \
+                         --bode, --margins, --response",
+                    ));
+                }
+            };
+            report::render_csv(&flat).map_err(Failure::analysis)
+        }
+        Format::Json => report::render_json(&TransferJson {
+            aircraft: &aircraft.name,
+            source: aircraft.source.as_deref(),
+            units,
+            models: json,
+        })
+        .map_err(Failure::analysis),
+    }
+}

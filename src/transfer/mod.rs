@@ -1,0 +1,1203 @@
+//! Transfer functions of a linear model ẋ = A x + B u, y = C x + D u (Durham §9.5, §10.1.5,
+//! §10.2.5, app. D): for each input/output pair g(s) = n(s)/d(s) with its zeros, poles,
+//! high-frequency gain, DC gain and (near) pole–zero cancellations naming the cancelled
+//! mode; steady states of step inputs by the final-value theorem with an existence check;
+//! the resolvent [sI − A]⁻¹ by Faddeev–LeVerrier ([`faddeev`]); Bode responses and
+//! stability margins ([`freq`]); and time responses by exact zero-order-hold discretization
+//! ([`time`]).
+//!
+//! **Default method** ([`Method::StateSpace`]): poles are the eigenvalues of A
+//! ([`crate::modes::analyze`], which also names the modes); zeros and the high-frequency
+//! gain K come from the state-space data by orthogonal deflation of the system pencil
+//! ([`zeros`]); the polynomials are then n(s) = K Π (s − z_i) and d(s) = Π (s − p_i),
+//! expanded in real arithmetic. No badly scaled polynomial is ever rooted.
+//! **Option** ([`Method::Faddeev`]): Durham's route — the resolvent by Faddeev–LeVerrier,
+//! n(s) = c C(s) b + d d(s), and the zeros as roots of n(s).
+//!
+//! Roots within 100 ε ‖·‖ of the origin (‖A‖ for poles, ‖A − b c/d‖ for zeros) are
+//! reported as exactly 0, so that the free s of Durham's q/δ and p/δ numerators is exact.
+//!
+//! Analyses return data and warnings; nothing here prints.
+
+pub mod faddeev;
+pub mod freq;
+pub mod outputs;
+pub mod poly;
+pub mod time;
+pub mod zeros;
+
+use nalgebra::{Complex, DMatrix};
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::linear::{Signal, SignalKind, StateSpace};
+use crate::modes::{self, Root};
+use crate::report::{DataTable, Value, format_number};
+pub use outputs::{DERIVED_OUTPUTS, Output, OutputContext, output, state_outputs};
+
+/// Why a transfer-function analysis could not be carried out.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum TransferError {
+    /// A, B, C, D of inconsistent sizes.
+    #[error("the {model} model is inconsistent: {reason}")]
+    Shape {
+        /// Model name.
+        model: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A NaN or infinity in the model.
+    #[error("the {model} model has a non-finite entry in {matrix}")]
+    NonFinite {
+        /// Model name.
+        model: String,
+        /// Which matrix.
+        matrix: String,
+    },
+    /// The model has no inputs.
+    #[error("the {model} model has no inputs, so it has no transfer functions")]
+    NoInputs {
+        /// Model name.
+        model: String,
+    },
+    /// Unknown input or output name.
+    #[error("the {model} model has no {what} named {name:?} (choices: {choices})")]
+    UnknownSignal {
+        /// `input` or `output`.
+        what: String,
+        /// Name asked for.
+        name: String,
+        /// Model name.
+        model: String,
+        /// Valid names.
+        choices: String,
+    },
+    /// A derived output that cannot be formed for this model.
+    #[error("output {output:?}: {reason}")]
+    Output {
+        /// Output name.
+        output: String,
+        /// Why.
+        reason: String,
+    },
+    /// The modal analysis (poles) failed.
+    #[error(transparent)]
+    Modes(#[from] modes::ModesError),
+    /// The eigen-solver failed on the zero-dynamics matrix.
+    #[error("zeros of {output}/{input}: {source}")]
+    Zeros {
+        /// Output name.
+        output: String,
+        /// Input name.
+        input: String,
+        /// Underlying failure.
+        source: crate::eigen::EigenError,
+    },
+    /// An invalid argument (step size, frequency grid, time grid, input combination…).
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// How the polynomials and zeros are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Zeros by orthogonal deflation of the system pencil, poles by QR (default).
+    StateSpace,
+    /// Durham's app. D: resolvent by Faddeev–LeVerrier, zeros as roots of the numerator.
+    Faddeev,
+}
+
+/// Options of [`transfer_functions`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Computation route.
+    pub method: Method,
+    /// A zero within this fraction of |λ| of a pole λ "nearly cancels" its mode
+    /// (default 0.1); within a tenth of it, it "cancels".
+    pub cancellation_tol: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            method: Method::StateSpace,
+            cancellation_tol: 0.1,
+        }
+    }
+}
+
+/// A pole–zero (near) cancellation in one transfer function.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Cancellation {
+    /// Mode number (as in `phugoid modes`).
+    pub mode: usize,
+    /// Mode name, e.g. `short period`.
+    pub mode_name: String,
+    /// The pole (Im ≥ 0).
+    pub pole: Root,
+    /// The nearest zero.
+    pub zero: Root,
+    /// |zero − pole| / |pole|.
+    pub distance: f64,
+    /// `cancels` (distance ≤ tol/10) or `nearly cancels` (≤ tol).
+    pub verdict: String,
+}
+
+/// One transfer function g(s) = n(s)/d(s) = K Π(s − z)/Π(s − p).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TransferFunction {
+    /// The input.
+    pub input: Signal,
+    /// The output.
+    pub output: Signal,
+    /// How the output is defined (a state name, or e.g. `theta - alpha`).
+    pub output_definition: String,
+    /// n(s), descending powers, leading coefficient K (`[0]` when g ≡ 0).
+    pub numerator: Vec<f64>,
+    /// d(s), descending powers, monic.
+    pub denominator: Vec<f64>,
+    /// High-frequency gain K (leading coefficient of n).
+    pub gain: f64,
+    /// Relative degree (poles − zeros); `None` when g ≡ 0.
+    pub relative_degree: Option<usize>,
+    /// Finite zeros, conjugate pairs adjacent (Im > 0 first).
+    pub zeros: Vec<Root>,
+    /// Poles, as in `phugoid modes`.
+    pub poles: Vec<Root>,
+    /// g(0), when finite.
+    pub dc_gain: Option<f64>,
+    /// Excess of poles over zeros at s = 0 (> 0: the DC gain is infinite).
+    pub integrators: usize,
+    /// (Near) cancellations, one per mode at most.
+    pub cancellations: Vec<Cancellation>,
+}
+
+/// A mode of the model, for naming cancellations.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeInfo {
+    /// Mode number.
+    pub number: usize,
+    /// Name (`short period`, `phugoid`, …).
+    pub name: String,
+    /// Indices of its poles.
+    pub roots: Vec<usize>,
+}
+
+/// All requested transfer functions of one model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TransferSet {
+    /// Model name.
+    pub model: String,
+    /// Time unit (`s` or `t_hat`).
+    pub time_unit: String,
+    /// Method used.
+    pub method: Method,
+    /// Poles (eigenvalues of A).
+    pub poles: Vec<Root>,
+    /// d(s), descending powers.
+    pub denominator: Vec<f64>,
+    /// The modes.
+    pub modes: Vec<ModeInfo>,
+    /// The transfer functions, output-major (all inputs of the first output first).
+    pub functions: Vec<TransferFunction>,
+    /// Doubts.
+    pub warnings: Vec<String>,
+}
+
+fn check_model(ss: &StateSpace) -> Result<(usize, usize), TransferError> {
+    let n = ss.n_states();
+    let m = ss.inputs.len();
+    let shape = |reason: String| TransferError::Shape {
+        model: ss.name.clone(),
+        reason,
+    };
+    if ss.a.shape() != (n, n) {
+        return Err(shape(format!("{n} states but A is {:?}", ss.a.shape())));
+    }
+    if ss.b.shape() != (n, m) {
+        return Err(shape(format!(
+            "{n} states, {m} inputs but B is {:?}",
+            ss.b.shape()
+        )));
+    }
+    for (name, mat) in [("A", &ss.a), ("B", &ss.b)] {
+        if mat.iter().any(|x| !x.is_finite()) {
+            return Err(TransferError::NonFinite {
+                model: ss.name.clone(),
+                matrix: name.to_string(),
+            });
+        }
+    }
+    Ok((n, m))
+}
+
+/// Indices of the inputs named (all inputs when `names` is empty).
+pub fn select_inputs(ss: &StateSpace, names: &[String]) -> Result<Vec<usize>, TransferError> {
+    if ss.inputs.is_empty() {
+        return Err(TransferError::NoInputs {
+            model: ss.name.clone(),
+        });
+    }
+    if names.is_empty() {
+        return Ok((0..ss.inputs.len()).collect());
+    }
+    names
+        .iter()
+        .map(|n| {
+            ss.inputs.iter().position(|s| &s.name == n).ok_or_else(|| {
+                TransferError::UnknownSignal {
+                    what: "input".to_string(),
+                    name: n.clone(),
+                    model: ss.name.clone(),
+                    choices: ss
+                        .inputs
+                        .iter()
+                        .map(|s| s.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                }
+            })
+        })
+        .collect()
+}
+
+/// The outputs named (every state when `names` is empty).
+pub fn select_outputs(
+    ss: &StateSpace,
+    names: &[String],
+    ctx: &OutputContext,
+) -> Result<Vec<Output>, TransferError> {
+    if names.is_empty() {
+        return Ok(state_outputs(ss));
+    }
+    names.iter().map(|n| output(ss, n, ctx)).collect()
+}
+
+/// The model with one more input, `name` = Σ k_i · input_i: a mechanical gearing such as
+/// the M2-F2's aileron–rudder interconnect δ_r = −0.423 δ_a (Durham §12.2.4), whose B
+/// column is B[:, aileron] − 0.423 B[:, rudder]. The new input has the unit and kind of the
+/// first term's input.
+pub fn with_combined_input(
+    ss: &StateSpace,
+    name: &str,
+    terms: &[(String, f64)],
+) -> Result<StateSpace, TransferError> {
+    check_model(ss)?;
+    if terms.is_empty() {
+        return Err(TransferError::Invalid(format!(
+            "input combination {name:?} has no terms"
+        )));
+    }
+    if ss.inputs.iter().any(|s| s.name == name) {
+        return Err(TransferError::Invalid(format!(
+            "the {} model already has an input named {name:?}",
+            ss.name
+        )));
+    }
+    let names: Vec<String> = terms.iter().map(|(n, _)| n.clone()).collect();
+    let idx = select_inputs(ss, &names)?;
+    if terms.iter().any(|(_, k)| !k.is_finite()) {
+        return Err(TransferError::Invalid(format!(
+            "input combination {name:?} has a non-finite coefficient"
+        )));
+    }
+    let n = ss.n_states();
+    let m = ss.inputs.len();
+    let mut b = DMatrix::zeros(n, m + 1);
+    b.view_mut((0, 0), (n, m)).copy_from(&ss.b);
+    for (&j, (_, k)) in idx.iter().zip(terms) {
+        for i in 0..n {
+            b[(i, m)] += k * ss.b[(i, j)];
+        }
+    }
+    let first = &ss.inputs[idx[0]];
+    let mut out = ss.clone();
+    out.inputs.push(Signal {
+        name: name.to_string(),
+        unit: first.unit.clone(),
+        kind: first.kind,
+    });
+    out.b = b;
+    Ok(out)
+}
+
+/// Parse `NAME=EXPR`, EXPR a sum of `[k*]input` terms: `ari=aileron-0.423*rudder`.
+pub fn parse_combination(text: &str) -> Result<(String, Vec<(String, f64)>), TransferError> {
+    let bad = |why: &str| {
+        TransferError::Invalid(format!(
+            "input combination {text:?}: {why} (expected NAME=k1*input1+k2*input2, e.g. \
+             ari=aileron-0.423*rudder)"
+        ))
+    };
+    let (name, expr) = text.split_once('=').ok_or_else(|| bad("no '='"))?;
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(bad("empty name"));
+    }
+    // Split at '+'/'-' that start a term (not inside a number's exponent).
+    let mut terms = Vec::new();
+    let mut current = String::new();
+    let chars: Vec<char> = expr.chars().filter(|c| !c.is_whitespace()).collect();
+    for (i, &ch) in chars.iter().enumerate() {
+        let exponent =
+            i > 0 && matches!(chars[i - 1], 'e' | 'E') && i > 1 && chars[i - 2].is_ascii_digit();
+        if (ch == '+' || ch == '-') && !current.is_empty() && !current.ends_with('*') && !exponent {
+            terms.push(std::mem::take(&mut current));
+        }
+        current.push(ch);
+    }
+    if !current.is_empty() {
+        terms.push(current);
+    }
+    let mut out = Vec::new();
+    for t in terms {
+        let (coef, input) = match t.split_once('*') {
+            Some((k, input)) => (
+                k.parse::<f64>()
+                    .map_err(|_| bad(&format!("{k:?} is not a number")))?,
+                input.to_string(),
+            ),
+            None => match t.strip_prefix('-') {
+                Some(rest) => (-1.0, rest.to_string()),
+                None => (1.0, t.trim_start_matches('+').to_string()),
+            },
+        };
+        let input = input.trim_start_matches('+').to_string();
+        if input.is_empty() {
+            return Err(bad("a term has no input name"));
+        }
+        out.push((input, coef));
+    }
+    if out.is_empty() {
+        return Err(bad("no terms"));
+    }
+    Ok((name.to_string(), out))
+}
+
+/// Transfer functions from the chosen inputs (indices into `ss.inputs`) to the chosen
+/// outputs, output-major.
+pub fn transfer_functions(
+    ss: &StateSpace,
+    inputs: &[usize],
+    outputs: &[Output],
+    opts: &Options,
+) -> Result<TransferSet, TransferError> {
+    let (n, m) = check_model(ss)?;
+    if m == 0 {
+        return Err(TransferError::NoInputs {
+            model: ss.name.clone(),
+        });
+    }
+    if let Some(&j) = inputs.iter().find(|&&j| j >= m) {
+        return Err(TransferError::Invalid(format!(
+            "input index {j} out of range"
+        )));
+    }
+    for o in outputs {
+        if o.c.len() != n || o.d.len() != m || o.c.iter().chain(&o.d).any(|x| !x.is_finite()) {
+            return Err(TransferError::Output {
+                output: o.signal.name.clone(),
+                reason: "its C/D rows do not match the model or are not finite".to_string(),
+            });
+        }
+    }
+    let analysis = modes::analyze(ss)?;
+    let norm_a = ss.a.norm();
+    let origin_tol = 100.0 * f64::EPSILON * norm_a;
+    let poles: Vec<Complex<f64>> = analysis
+        .eigenvalues
+        .iter()
+        .map(|r| snap(r.complex(), origin_tol))
+        .collect();
+    let mode_info: Vec<ModeInfo> = analysis
+        .modes
+        .iter()
+        .map(|md| ModeInfo {
+            number: md.number,
+            name: md.name(),
+            roots: md.roots.clone(),
+        })
+        .collect();
+    let resolvent = match opts.method {
+        Method::Faddeev => Some(faddeev::resolvent(&ss.a)),
+        Method::StateSpace => None,
+    };
+    let denominator = match &resolvent {
+        Some(r) => r.d.clone(),
+        None => poly::from_roots(1.0, &poles),
+    };
+    let mut warnings = Vec::new();
+    if let Some(r) = &resolvent
+        && r.residual > 1e-8
+    {
+        warnings.push(format!(
+            "Faddeev-LeVerrier lost accuracy on the {} model (Cayley-Hamilton residual {:.1e}); \
+             prefer --method state-space",
+            ss.name, r.residual
+        ));
+    }
+    let mut functions = Vec::with_capacity(outputs.len() * inputs.len());
+    for o in outputs {
+        for &j in inputs {
+            let b: Vec<f64> = (0..n).map(|i| ss.b[(i, j)]).collect();
+            let d = o.d[j];
+            let (numerator, gain, relative_degree, zeros) = match &resolvent {
+                None => {
+                    let z = zeros::siso_zeros(&ss.a, &b, &o.c, d).map_err(|source| {
+                        TransferError::Zeros {
+                            output: o.signal.name.clone(),
+                            input: ss.inputs[j].name.clone(),
+                            source,
+                        }
+                    })?;
+                    let scale = zero_scale(&ss.a, &b, &o.c, d);
+                    let zs: Vec<Complex<f64>> = z
+                        .zeros
+                        .iter()
+                        .map(|&c| snap(c, 100.0 * f64::EPSILON * scale))
+                        .collect();
+                    let num = if z.gain == 0.0 {
+                        vec![0.0]
+                    } else {
+                        poly::from_roots(z.gain, &zs)
+                    };
+                    (num, z.gain, z.relative_degree, zs)
+                }
+                Some(r) => {
+                    let mut num: Vec<f64> = vec![d];
+                    for ck in &r.c {
+                        let cb: f64 = (0..n)
+                            .map(|i| o.c[i] * (0..n).map(|k| ck[(i, k)] * b[k]).sum::<f64>())
+                            .sum();
+                        num.push(cb);
+                    }
+                    for (k, dk) in r.d.iter().enumerate().skip(1) {
+                        num[k] += d * dk;
+                    }
+                    // Coefficients below rounding of the largest term are structural zeros.
+                    let big = num.iter().fold(0.0_f64, |a, c| a.max(c.abs()));
+                    let tol = 1e3 * f64::EPSILON * big.max(f64::MIN_POSITIVE);
+                    for c in num.iter_mut() {
+                        if c.abs() <= tol {
+                            *c = 0.0;
+                        }
+                    }
+                    let num = poly::trim(&num, 0.0);
+                    let gain = num[0];
+                    let zs = if gain == 0.0 {
+                        Vec::new()
+                    } else {
+                        poly::roots(&num).ok_or_else(|| TransferError::Zeros {
+                            output: o.signal.name.clone(),
+                            input: ss.inputs[j].name.clone(),
+                            source: crate::eigen::EigenError::NoConvergence { iterations: 0 },
+                        })?
+                    };
+                    let rd = (gain != 0.0).then(|| n - (num.len() - 1));
+                    (num, gain, rd, zs)
+                }
+            };
+            let (dc_gain, integrators) = dc_gain(gain, &zeros, &poles);
+            let cancellations = cancellations(&zeros, &poles, &mode_info, opts.cancellation_tol);
+            functions.push(TransferFunction {
+                input: ss.inputs[j].clone(),
+                output: o.signal.clone(),
+                output_definition: o.definition.clone(),
+                numerator,
+                denominator: denominator.clone(),
+                gain,
+                relative_degree,
+                zeros: zeros.iter().map(|&z| Root::from(z)).collect(),
+                poles: poles.iter().map(|&p| Root::from(p)).collect(),
+                dc_gain,
+                integrators,
+                cancellations,
+            });
+        }
+    }
+    Ok(TransferSet {
+        model: ss.name.clone(),
+        time_unit: ss.time_unit.clone(),
+        method: opts.method,
+        poles: poles.iter().map(|&p| Root::from(p)).collect(),
+        denominator,
+        modes: mode_info,
+        functions,
+        warnings,
+    })
+}
+
+/// Frobenius norm of the zero-dynamics matrix scale, for snapping zeros to the origin.
+fn zero_scale(a: &DMatrix<f64>, b: &[f64], c: &[f64], d: f64) -> f64 {
+    let nb: f64 = b.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let nc: f64 = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if d != 0.0 {
+        a.norm() + nb * nc / d.abs()
+    } else {
+        a.norm()
+    }
+}
+
+fn snap(z: Complex<f64>, tol: f64) -> Complex<f64> {
+    if z.norm() <= tol {
+        Complex::new(0.0, 0.0)
+    } else {
+        z
+    }
+}
+
+/// g(0) from the factored form: K Π'(−z)/Π'(−p) over the roots not at the origin when
+/// zeros and poles at the origin balance; 0 if zeros at the origin outnumber poles; `None`
+/// (infinite, with the excess returned) if poles do.
+fn dc_gain(gain: f64, zeros: &[Complex<f64>], poles: &[Complex<f64>]) -> (Option<f64>, usize) {
+    let z0 = zeros.iter().filter(|z| z.norm() == 0.0).count();
+    let p0 = poles.iter().filter(|p| p.norm() == 0.0).count();
+    if gain == 0.0 {
+        return (Some(0.0), 0);
+    }
+    if p0 > z0 {
+        return (None, p0 - z0);
+    }
+    if z0 > p0 {
+        return (Some(0.0), 0);
+    }
+    let mut g = Complex::new(gain, 0.0);
+    for z in zeros.iter().filter(|z| z.norm() != 0.0) {
+        g *= -z;
+    }
+    for p in poles.iter().filter(|p| p.norm() != 0.0) {
+        g /= -p;
+    }
+    (Some(g.re), 0)
+}
+
+fn cancellations(
+    zeros: &[Complex<f64>],
+    poles: &[Complex<f64>],
+    modes: &[ModeInfo],
+    tol: f64,
+) -> Vec<Cancellation> {
+    let mut out = Vec::new();
+    for md in modes {
+        let Some(&k) = md.roots.first() else { continue };
+        let Some(&p) = poles.get(k) else { continue };
+        let scale = p.norm();
+        if scale == 0.0 {
+            continue; // a free integrator: handled by the DC gain and steady states
+        }
+        let nearest = zeros
+            .iter()
+            .map(|z| (*z, (z - p).norm() / scale))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((z, dist)) = nearest
+            && dist <= tol
+        {
+            out.push(Cancellation {
+                mode: md.number,
+                mode_name: md.name.clone(),
+                pole: p.into(),
+                zero: z.into(),
+                distance: dist,
+                verdict: if dist <= tol / 10.0 {
+                    "cancels".to_string()
+                } else {
+                    "nearly cancels".to_string()
+                },
+            });
+        }
+    }
+    out
+}
+
+/// The steady state of one output after a step input.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyValue {
+    /// The output.
+    pub output: Signal,
+    /// lim_{t→∞} y(t), when it exists.
+    pub value: Option<f64>,
+    /// Why the limit does not exist.
+    pub reason: Option<String>,
+}
+
+/// Steady states after a step of one input.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyState {
+    /// Model name.
+    pub model: String,
+    /// The input stepped.
+    pub input: Signal,
+    /// Step size, in the input's unit.
+    pub step: f64,
+    /// One value per output.
+    pub values: Vec<SteadyValue>,
+    /// Doubts about the meaning of the result (e.g. Durham §10.2.5).
+    pub warnings: Vec<String>,
+}
+
+/// Steady states y(∞) = lim_{s→0} s g(s) (step/s) = g(0) step (final-value theorem) for
+/// every transfer function of `set` with input `input`. The limit exists only if every pole
+/// of s·Y(s) is in the open left half-plane: a pole with Re ≥ 0 must be cancelled by a zero
+/// of the channel (exactly at the origin by count, elsewhere within 10⁻⁶ |λ|), else the
+/// output has no steady state and `reason` says which mode prevents it.
+pub fn steady_state(
+    set: &TransferSet,
+    input: &str,
+    step: f64,
+) -> Result<SteadyState, TransferError> {
+    if !step.is_finite() {
+        return Err(TransferError::Invalid(format!(
+            "step size {step} is not finite"
+        )));
+    }
+    let fns: Vec<&TransferFunction> = set
+        .functions
+        .iter()
+        .filter(|f| f.input.name == input)
+        .collect();
+    let Some(first) = fns.first() else {
+        return Err(TransferError::Invalid(format!(
+            "no transfer function has input {input:?}"
+        )));
+    };
+    let norm: f64 = set
+        .poles
+        .iter()
+        .map(|p| p.complex().norm())
+        .fold(0.0, f64::max);
+    let marginal = 1e-9 * norm.max(f64::MIN_POSITIVE);
+    let mut values = Vec::new();
+    for f in &fns {
+        let mut reason = None;
+        if f.gain != 0.0 {
+            let mut used = vec![false; f.zeros.len()];
+            for (k, p) in f.poles.iter().enumerate() {
+                let p = p.complex();
+                if p.re < -marginal || p.norm() == 0.0 {
+                    continue;
+                }
+                let hit = f
+                    .zeros
+                    .iter()
+                    .enumerate()
+                    .position(|(i, z)| !used[i] && (z.complex() - p).norm() <= 1e-6 * p.norm());
+                match hit {
+                    Some(i) => used[i] = true,
+                    None => {
+                        let name = set
+                            .modes
+                            .iter()
+                            .find(|md| md.roots.contains(&k))
+                            .map_or("a".to_string(), |md| format!("the {}", md.name));
+                        let what = if p.re > marginal {
+                            "unstable"
+                        } else {
+                            "undamped"
+                        };
+                        reason = Some(format!(
+                            "{name} mode is {what} (λ = {} {} {}j): no steady state",
+                            format_number(p.re),
+                            if p.im < 0.0 { "-" } else { "+" },
+                            format_number(p.im.abs())
+                        ));
+                        break;
+                    }
+                }
+            }
+            if reason.is_none() && f.integrators > 0 {
+                reason = Some(format!(
+                    "{} integrates the input (pole at s = 0 not cancelled): it grows without bound",
+                    f.output.name
+                ));
+            }
+        }
+        values.push(SteadyValue {
+            output: f.output.clone(),
+            value: if reason.is_none() {
+                f.dc_gain.map(|g| g * step)
+            } else {
+                None
+            },
+            reason,
+        });
+    }
+    let mut warnings = Vec::new();
+    let lateral = fns.iter().any(|f| {
+        matches!(
+            f.output.kind,
+            SignalKind::Sideslip
+                | SignalKind::SideVelocity
+                | SignalKind::RollRate
+                | SignalKind::YawRate
+                | SignalKind::Bank
+                | SignalKind::Heading
+        )
+    });
+    if lateral {
+        warnings.push(
+            "lateral-directional steady states are not meaningful (Durham §10.2.5): a steady \
+             bank angle tilts the lift and couples the longitudinal motion, which this model \
+             omits"
+                .to_string(),
+        );
+    }
+    Ok(SteadyState {
+        model: set.model.clone(),
+        input: first.input.clone(),
+        step,
+        values,
+        warnings,
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Text forms and tables.
+
+/// A polynomial for people: `20.50 s^3 + 47.90 s^2 + 219.8 s`.
+pub fn poly_text(p: &[f64]) -> String {
+    let deg = p.len().saturating_sub(1);
+    let mut out = String::new();
+    for (k, &c) in p.iter().enumerate() {
+        if c == 0.0 {
+            continue;
+        }
+        let power = deg - k;
+        let mag = format_number(c.abs());
+        let term = match (power, mag.as_str()) {
+            (0, _) => mag.clone(),
+            (_, "1") | (_, "1.000") => s_power(power),
+            _ => format!("{mag} {}", s_power(power)),
+        };
+        if out.is_empty() {
+            if c < 0.0 {
+                out.push('-');
+            }
+        } else {
+            out.push_str(if c < 0.0 { " - " } else { " + " });
+        }
+        out.push_str(&term);
+    }
+    if out.is_empty() { "0".to_string() } else { out }
+}
+
+fn s_power(k: usize) -> String {
+    match k {
+        0 => String::new(),
+        1 => "s".to_string(),
+        _ => format!("s^{k}"),
+    }
+}
+
+/// Factored form K s^k (s + a)(s + a ± jb)…, or with `quadratic` the complex pairs as
+/// (s^2 + 2ζω s + ω²).
+pub fn factored_text(gain: f64, roots: &[Root], quadratic: bool) -> String {
+    if gain == 0.0 {
+        return "0".to_string();
+    }
+    let mut parts = Vec::new();
+    let lead = format_number(gain);
+    if lead != "1" && lead != "1.000" || roots.is_empty() {
+        parts.push(lead);
+    }
+    let origin = roots.iter().filter(|r| r.re == 0.0 && r.im == 0.0).count();
+    if origin > 0 {
+        parts.push(s_power(origin));
+    }
+    for r in roots {
+        if r.re == 0.0 && r.im == 0.0 || r.im < 0.0 {
+            continue;
+        }
+        let a = -r.re;
+        let sign = |x: f64| if x < 0.0 { "-" } else { "+" };
+        if r.im > 0.0 {
+            if quadratic {
+                let w2 = r.re * r.re + r.im * r.im;
+                let two_zw = -2.0 * r.re;
+                parts.push(format!(
+                    "(s^2 {} {} s + {})",
+                    sign(two_zw),
+                    format_number(two_zw.abs()),
+                    format_number(w2)
+                ));
+            } else {
+                parts.push(format!(
+                    "(s {} {} ± j{})",
+                    sign(a),
+                    format_number(a.abs()),
+                    format_number(r.im)
+                ));
+            }
+        } else {
+            parts.push(format!("(s {} {})", sign(a), format_number(a.abs())));
+        }
+    }
+    parts.join(" ")
+}
+
+fn roots_text(roots: &[Root]) -> String {
+    if roots.is_empty() {
+        return "none".to_string();
+    }
+    roots
+        .iter()
+        .filter(|r| r.im >= 0.0)
+        .map(|r| {
+            if r.im > 0.0 {
+                format!("{} ± j{}", format_number(r.re), format_number(r.im))
+            } else {
+                format_number(r.re)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Tables for a terminal: the denominator, then one row per transfer function, then the
+/// cancellations.
+pub fn transfer_tables(set: &TransferSet, quadratic: bool) -> Vec<DataTable> {
+    let poles: Vec<Root> = set.poles.clone();
+    let mut t = DataTable::new(
+        format!(
+            "Transfer functions of the {} model ({}): d(s) = {} = {}",
+            set.model,
+            match set.method {
+                Method::StateSpace => "state-space zeros",
+                Method::Faddeev => "Faddeev-LeVerrier",
+            },
+            poly_text(&set.denominator),
+            factored_text(1.0, &poles, quadratic)
+        ),
+        &[
+            "output/input",
+            "numerator n(s)",
+            "factored",
+            "zeros",
+            "DC gain",
+        ],
+    );
+    for f in &set.functions {
+        t.rows.push(vec![
+            format!("{}/{}", f.output.name, f.input.name).into(),
+            poly_text(&f.numerator).into(),
+            factored_text(f.gain, &f.zeros, quadratic).into(),
+            roots_text(&f.zeros).into(),
+            match f.dc_gain {
+                Some(g) => Value::Number(g),
+                None => "infinite".into(),
+            },
+        ]);
+    }
+    let mut tables = vec![t];
+    let mut c = DataTable::new(
+        format!("Pole-zero cancellations in the {} model", set.model),
+        &[
+            "output/input",
+            "mode",
+            "pole",
+            "zero",
+            "distance",
+            "verdict",
+        ],
+    );
+    for f in &set.functions {
+        for k in &f.cancellations {
+            c.rows.push(vec![
+                format!("{}/{}", f.output.name, f.input.name).into(),
+                format!("{} ({})", k.mode_name, k.mode).into(),
+                roots_text(&[k.pole]).into(),
+                roots_text(&[k.zero]).into(),
+                Value::Number(k.distance),
+                k.verdict.clone().into(),
+            ]);
+        }
+    }
+    if !c.rows.is_empty() {
+        tables.push(c);
+    }
+    tables
+}
+
+/// Columns of [`transfer_csv`] (docs/output.md).
+pub const TRANSFER_CSV_COLUMNS: [&str; 10] = [
+    "model",
+    "input",
+    "input_unit",
+    "output",
+    "output_unit",
+    "time_unit",
+    "item",
+    "index",
+    "re",
+    "im",
+];
+
+/// All transfer functions as one long CSV table: one row per coefficient (`numerator`,
+/// `denominator`, index = power of s), root (`zero`, `pole`, index 1…), `gain` and
+/// `dc_gain` (empty `re` when infinite).
+pub fn transfer_csv(sets: &[TransferSet]) -> DataTable {
+    let mut t = DataTable::new("", &TRANSFER_CSV_COLUMNS);
+    for set in sets {
+        for f in &set.functions {
+            let head = |item: &str, index: Value, re: Value, im: Value| {
+                vec![
+                    set.model.as_str().into(),
+                    f.input.name.as_str().into(),
+                    f.input.unit.as_str().into(),
+                    f.output.name.as_str().into(),
+                    f.output.unit.as_str().into(),
+                    set.time_unit.as_str().into(),
+                    item.into(),
+                    index,
+                    re,
+                    im,
+                ]
+            };
+            for (item, p) in [("numerator", &f.numerator), ("denominator", &f.denominator)] {
+                let deg = p.len() - 1;
+                for (k, &c) in p.iter().enumerate() {
+                    t.rows.push(head(
+                        item,
+                        Value::Number((deg - k) as f64),
+                        c.into(),
+                        0.0.into(),
+                    ));
+                }
+            }
+            for (item, roots) in [("zero", &f.zeros), ("pole", &f.poles)] {
+                for (k, r) in roots.iter().enumerate() {
+                    t.rows.push(head(
+                        item,
+                        Value::Number((k + 1) as f64),
+                        r.re.into(),
+                        r.im.into(),
+                    ));
+                }
+            }
+            t.rows
+                .push(head("gain", Value::Empty, f.gain.into(), Value::Empty));
+            t.rows.push(head(
+                "dc_gain",
+                Value::Empty,
+                f.dc_gain.map_or(Value::Empty, Value::Number),
+                Value::Empty,
+            ));
+        }
+    }
+    t
+}
+
+/// Steady states as a table (`steady_state` CSV: model, input, step, output, unit, value).
+pub fn steady_state_table(states: &[SteadyState]) -> DataTable {
+    let mut t = DataTable::new(
+        "Steady states after a step input (final-value theorem)",
+        &[
+            "model",
+            "input",
+            "input_unit",
+            "step",
+            "output",
+            "output_unit",
+            "value",
+            "note",
+        ],
+    );
+    for s in states {
+        for v in &s.values {
+            t.rows.push(vec![
+                s.model.as_str().into(),
+                s.input.name.as_str().into(),
+                s.input.unit.as_str().into(),
+                s.step.into(),
+                v.output.name.as_str().into(),
+                v.output.unit.as_str().into(),
+                v.value.map_or(Value::Empty, Value::Number),
+                v.reason.clone().map_or(Value::Empty, Value::Text),
+            ]);
+        }
+    }
+    t
+}
+
+/// The resolvent as a table: one row per entry c_ij(s), and d(s).
+pub fn resolvent_table(ss: &StateSpace, r: &faddeev::Resolvent) -> DataTable {
+    let mut t = DataTable::new(
+        format!(
+            "Resolvent [sI - A]^-1 = C(s)/d(s) of the {} model (Faddeev-LeVerrier, Durham app. D); \
+             d(s) = {}; Cayley-Hamilton residual {:.1e}",
+            ss.name,
+            poly_text(&r.d),
+            r.residual
+        ),
+        &["entry", "c_ij(s)"],
+    );
+    let n = ss.n_states();
+    for i in 0..n {
+        for j in 0..n {
+            t.rows.push(vec![
+                format!(
+                    "c{}{} ({}, {})",
+                    i + 1,
+                    j + 1,
+                    ss.states[i].name,
+                    ss.states[j].name
+                )
+                .into(),
+                poly_text(&poly::trim(&r.entry(i, j), 0.0)).into(),
+            ]);
+        }
+    }
+    t
+}
+
+/// The [`OutputContext`] of an aircraft's models in the output unit system `units`: the
+/// reference airspeed and γ of a derivative model (or `airspeed`, in `units`, for a
+/// state-space file, which overrides), g₀ = 9.80665 m/s², and the pilot station.
+pub fn output_context(
+    aircraft: &crate::aircraft::Aircraft,
+    units: crate::units::UnitSystem,
+    airspeed: Option<f64>,
+    pilot_x: Option<f64>,
+) -> OutputContext {
+    use crate::units::Dimension;
+    let (v, gamma) = match &aircraft.model {
+        crate::aircraft::Model::Derivatives(ac) => (
+            Some(units.value_from_si(ac.reference.airspeed_m_s, Dimension::Speed)),
+            ac.reference.gamma_rad,
+        ),
+        _ => (None, 0.0),
+    };
+    OutputContext {
+        airspeed: airspeed.or(v),
+        g: units.value_from_si(crate::atmosphere::G0_M_S2, Dimension::Acceleration),
+        gamma_ref_rad: gamma,
+        pilot_x,
+        speed_unit: units.symbol(Dimension::Speed).to_string(),
+    }
+}
+
+/// A size in an input's unit: a number, or a number with a `deg`/`rad` suffix converted
+/// to the input's unit (`-1deg` for an input in rad is −0.017453…).
+pub fn parse_amount(text: &str, unit: &str) -> Result<f64, TransferError> {
+    let t = text.trim();
+    let (num, factor) = if let Some(x) = t.strip_suffix("deg") {
+        match unit {
+            "rad" => (x, std::f64::consts::PI / 180.0),
+            "deg" => (x, 1.0),
+            _ => {
+                return Err(TransferError::Invalid(format!(
+                    "{text:?}: a 'deg' suffix needs an input in rad or deg, not {unit:?}"
+                )));
+            }
+        }
+    } else if let Some(x) = t.strip_suffix("rad") {
+        match unit {
+            "rad" => (x, 1.0),
+            "deg" => (x, 180.0 / std::f64::consts::PI),
+            _ => {
+                return Err(TransferError::Invalid(format!(
+                    "{text:?}: a 'rad' suffix needs an input in rad or deg, not {unit:?}"
+                )));
+            }
+        }
+    } else {
+        (t, 1.0)
+    };
+    num.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .map(|v| v * factor)
+        .ok_or_else(|| TransferError::Invalid(format!("{text:?} is not a finite number")))
+}
+
+/// Suffix of a time column: `s`, or the model's time unit with non-alphanumerics as `_`.
+pub fn time_suffix(time_unit: &str) -> String {
+    time_unit
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect()
+}
+
+/// Bode responses as one long table: model, input, output, `freq_rad_s`, `mag_db`,
+/// `phase_deg` (`freq_rad_t_hat` for a non-dimensional model).
+pub fn bode_table(
+    model: &str,
+    time_unit: &str,
+    responses: &[freq::FrequencyResponse],
+) -> DataTable {
+    let freq_col = format!("freq_rad_{}", time_suffix(time_unit));
+    let mut t = DataTable::new(
+        format!("Frequency response of the {model} model (Bode, phase unwrapped)"),
+        &["model", "input", "output", &freq_col, "mag_db", "phase_deg"],
+    );
+    for r in responses {
+        for k in 0..r.freq.len() {
+            t.rows.push(vec![
+                model.into(),
+                r.input.name.as_str().into(),
+                r.output.name.as_str().into(),
+                r.freq[k].into(),
+                r.mag_db[k].into(),
+                r.phase_deg[k].into(),
+            ]);
+        }
+    }
+    t
+}
+
+/// Margins as a table, one row per loop.
+pub fn margins_table(model: &str, time_unit: &str, margins: &[freq::Margins]) -> DataTable {
+    let u = time_suffix(time_unit);
+    let pc = format!("phase_crossover_rad_{u}");
+    let gc = format!("gain_crossover_rad_{u}");
+    let mut t = DataTable::new(
+        format!("Stability margins of the loops L = k g of the {model} model (negative feedback)"),
+        &[
+            "model",
+            "input",
+            "output",
+            "loop_gain",
+            "gain_margin_db",
+            &pc,
+            "phase_margin_deg",
+            &gc,
+        ],
+    );
+    let opt = |x: Option<f64>| x.map_or(Value::Empty, Value::Number);
+    for m in margins {
+        t.rows.push(vec![
+            model.into(),
+            m.input.name.as_str().into(),
+            m.output.name.as_str().into(),
+            m.loop_gain.into(),
+            opt(m.gain_margin_db),
+            opt(m.phase_crossover),
+            opt(m.phase_margin_deg),
+            opt(m.gain_crossover),
+        ]);
+    }
+    t
+}
+
+/// A time response as a wide table: `t_s`, then each input and output as `name_unit`.
+pub fn response_table(r: &time::TimeResponse) -> DataTable {
+    let mut columns = vec![format!("t_{}", time_suffix(&r.time_unit))];
+    columns.extend(r.inputs.iter().map(modes::state_column));
+    columns.extend(r.outputs.iter().map(modes::state_column));
+    let mut t = DataTable {
+        title: format!(
+            "Time response of the {} model (zero-order-hold discretization)",
+            r.model
+        ),
+        columns,
+        rows: Vec::with_capacity(r.t.len()),
+    };
+    for k in 0..r.t.len() {
+        let mut row: Vec<Value> = vec![r.t[k].into()];
+        row.extend(r.u[k].iter().map(|&v| Value::Number(v)));
+        row.extend(r.y[k].iter().map(|&v| Value::Number(v)));
+        t.rows.push(row);
+    }
+    t
+}

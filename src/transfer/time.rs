@@ -1,0 +1,261 @@
+//! Time responses of ẋ = A x + B u, y = C x + D u from x(0) = 0 by exact zero-order-hold
+//! discretization: with the input held constant over each step h,
+//!
+//! ```text
+//! x_{k+1} = Φ x_k + Γ u_k,   exp([A B; 0 0] h) = [Φ Γ; 0 I]
+//! ```
+//!
+//! (Van Loan's block matrix exponential; nalgebra's `exp`). This is exact for a step and
+//! for any piecewise-constant input sampled at the grid, with no integration error. An
+//! impulse of area a in input j is exact too: x(0⁺) = a B_j, then free motion x_{k+1} =
+//! Φ x_k (its D δ(t) term, if any, is not representable and is omitted with a warning).
+//! Control limits clip each input sample to [min, max] before it is applied (a
+//! saturating actuator on the perturbation input).
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use super::{Output, TransferError};
+use crate::linear::{Signal, StateSpace};
+
+/// Largest number of samples in a response.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// What drives the model.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Excitation {
+    /// A step of this size in every chosen input at t = 0.
+    Step(f64),
+    /// An impulse of this area in the chosen input at t = 0.
+    Impulse(f64),
+    /// Samples u(t_k) (one row per time, one column per chosen input), held between samples;
+    /// the times must be evenly spaced.
+    Samples {
+        /// Sample times.
+        t: Vec<f64>,
+        /// Inputs at each time.
+        u: Vec<Vec<f64>>,
+    },
+}
+
+/// A time history.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TimeResponse {
+    /// Model name.
+    pub model: String,
+    /// Time unit.
+    pub time_unit: String,
+    /// The inputs driven.
+    pub inputs: Vec<Signal>,
+    /// The outputs.
+    pub outputs: Vec<Signal>,
+    /// Times.
+    pub t: Vec<f64>,
+    /// Applied inputs (after limits), `u[k][j]`.
+    pub u: Vec<Vec<f64>>,
+    /// Outputs, `y[k][i]`.
+    pub y: Vec<Vec<f64>>,
+    /// Doubts (limits hit, impulse feedthrough).
+    pub warnings: Vec<String>,
+}
+
+/// Φ = e^{Ah} and Γ = ∫₀ʰ e^{Aτ} dτ B from one (n + m)-square exponential.
+pub fn discretize(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (n, m) = (a.nrows(), b.ncols());
+    let mut big = DMatrix::zeros(n + m, n + m);
+    big.view_mut((0, 0), (n, n)).copy_from(&(a * h));
+    big.view_mut((0, n), (n, m)).copy_from(&(b * h));
+    let e = big.exp();
+    (
+        e.view((0, 0), (n, n)).into_owned(),
+        e.view((0, n), (n, m)).into_owned(),
+    )
+}
+
+/// Parse a CSV of input samples: a header `t, NAME, …` (each NAME one of `inputs`, unlisted
+/// inputs are zero) and one row per time. Returns times and, per time, the values of all
+/// `inputs` in order.
+pub fn parse_input_csv(
+    text: &str,
+    inputs: &[Signal],
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), TransferError> {
+    let bad = |why: String| TransferError::Invalid(format!("input samples: {why}"));
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header = rdr.headers().map_err(|e| bad(e.to_string()))?.clone();
+    let mut cols = Vec::new();
+    for (k, h) in header.iter().enumerate().skip(1) {
+        let name = h.split_once(" (").map_or(h, |(n, _)| n);
+        let j = inputs.iter().position(|s| s.name == name).ok_or_else(|| {
+            bad(format!(
+                "column {h:?} is not an input (choices: {})",
+                inputs
+                    .iter()
+                    .map(|s| s.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+        })?;
+        cols.push((k, j));
+    }
+    if header.is_empty() {
+        return Err(bad("no header row".to_string()));
+    }
+    let mut t = Vec::new();
+    let mut u = Vec::new();
+    for (line, rec) in rdr.records().enumerate() {
+        let rec = rec.map_err(|e| bad(e.to_string()))?;
+        let num = |k: usize| -> Result<f64, TransferError> {
+            let s = rec.get(k).unwrap_or("");
+            s.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(format!("row {}: {s:?} is not a finite number", line + 2)))
+        };
+        t.push(num(0)?);
+        let mut row = vec![0.0; inputs.len()];
+        for &(k, j) in &cols {
+            row[j] = num(k)?;
+        }
+        u.push(row);
+    }
+    if t.len() < 2 {
+        return Err(bad("need at least two rows".to_string()));
+    }
+    Ok((t, u))
+}
+
+/// Response of `outputs` to `excitation` of the inputs `inputs` (indices), from x(0) = 0.
+/// For `Step`/`Impulse` the grid is 0, dt, …, ≤ duration; for `Samples` it is theirs.
+/// `limits[j]` = Some((min, max)) clips input j (index into `inputs`).
+pub fn time_response(
+    ss: &StateSpace,
+    inputs: &[usize],
+    outputs: &[Output],
+    excitation: &Excitation,
+    duration: f64,
+    dt: f64,
+    limits: &[Option<(f64, f64)>],
+) -> Result<TimeResponse, TransferError> {
+    let (n, m_all) = super::check_model(ss)?;
+    if inputs.is_empty() || inputs.iter().any(|&j| j >= m_all) {
+        return Err(TransferError::Invalid("no valid input chosen".to_string()));
+    }
+    let (t, u_raw): (Vec<f64>, Vec<Vec<f64>>) = match excitation {
+        Excitation::Samples { t, u } => {
+            if t.len() < 2 || u.len() != t.len() || u.iter().any(|r| r.len() != inputs.len()) {
+                return Err(TransferError::Invalid(
+                    "input samples: need at least two times and one value per chosen input"
+                        .to_string(),
+                ));
+            }
+            let h = t[1] - t[0];
+            let uniform = h > 0.0
+                && t.windows(2)
+                    .all(|w| ((w[1] - w[0]) - h).abs() <= 1e-9 * h.max(w[1].abs()));
+            if !uniform || t.len() > MAX_SAMPLES {
+                return Err(TransferError::Invalid(format!(
+                    "input samples: times must increase in equal steps (at most {MAX_SAMPLES} rows)"
+                )));
+            }
+            (t.clone(), u.clone())
+        }
+        Excitation::Step(a) | Excitation::Impulse(a) => {
+            let ok = duration.is_finite()
+                && dt.is_finite()
+                && dt > 0.0
+                && duration > 0.0
+                && a.is_finite()
+                && duration / dt < MAX_SAMPLES as f64;
+            if !ok {
+                return Err(TransferError::Invalid(format!(
+                    "time grid: duration {duration} and step {dt} must be finite and positive with \
+                     at most {MAX_SAMPLES} samples; amplitude {a} finite"
+                )));
+            }
+            let count = (duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
+            let t: Vec<f64> = (0..count).map(|k| k as f64 * dt).collect();
+            let level = if matches!(excitation, Excitation::Step(_)) {
+                *a
+            } else {
+                0.0
+            };
+            let u = vec![vec![level; inputs.len()]; count];
+            (t, u)
+        }
+    };
+    let h = t[1] - t[0];
+    let b_sel = DMatrix::from_fn(n, inputs.len(), |i, j| ss.b[(i, inputs[j])]);
+    let (phi, gamma) = discretize(&ss.a, &b_sel, h);
+    let mut warnings = Vec::new();
+    let mut clipped = false;
+    let u: Vec<Vec<f64>> = u_raw
+        .iter()
+        .map(|row| {
+            row.iter()
+                .enumerate()
+                .map(|(j, &v)| match limits.get(j).copied().flatten() {
+                    Some((lo, hi)) => {
+                        let c = v.clamp(lo, hi);
+                        clipped |= c != v;
+                        c
+                    }
+                    None => v,
+                })
+                .collect()
+        })
+        .collect();
+    if clipped {
+        warnings.push(
+            "the input reached its limits: the response is that of a saturated input".to_string(),
+        );
+    }
+    let mut x = nalgebra::DVector::<f64>::zeros(n);
+    if let Excitation::Impulse(a) = excitation {
+        for j in 0..inputs.len() {
+            x += b_sel.column(j) * *a;
+        }
+        if outputs
+            .iter()
+            .any(|o| inputs.iter().any(|&j| o.d[j] != 0.0))
+        {
+            warnings.push(
+                "an output has a feedthrough D term: its impulse δ(t) at t = 0 is omitted"
+                    .to_string(),
+            );
+        }
+    }
+    let mut y = Vec::with_capacity(t.len());
+    for (k, uk) in u.iter().enumerate() {
+        let row: Vec<f64> = outputs
+            .iter()
+            .map(|o| {
+                let cx: f64 = (0..n).map(|i| o.c[i] * x[i]).sum();
+                let du: f64 = match excitation {
+                    Excitation::Impulse(_) => 0.0,
+                    _ => inputs.iter().zip(uk).map(|(&j, v)| o.d[j] * v).sum(),
+                };
+                cx + du
+            })
+            .collect();
+        y.push(row);
+        if k + 1 < u.len() {
+            let uv = nalgebra::DVector::from_column_slice(uk);
+            x = match excitation {
+                Excitation::Impulse(_) => &phi * &x,
+                _ => &phi * &x + &gamma * uv,
+            };
+        }
+    }
+    Ok(TimeResponse {
+        model: ss.name.clone(),
+        time_unit: ss.time_unit.clone(),
+        inputs: inputs.iter().map(|&j| ss.inputs[j].clone()).collect(),
+        outputs: outputs.iter().map(|o| o.signal.clone()).collect(),
+        t,
+        u,
+        y,
+        warnings,
+    })
+}
