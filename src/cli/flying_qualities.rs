@@ -45,6 +45,10 @@ pub struct FlyingQualitiesArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
+    /// Write an SVG figure: ω_sp against n/α with the CAP boundaries of the Category, and
+    /// the Dutch roll ζ_d–ω_nd plane with the Level regions, with the aircraft's points.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<std::path::PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -76,6 +80,12 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         airspeed_m_s,
     };
     let (data, assessment) = quality::evaluate(&aircraft, &request).map_err(Failure::analysis)?;
+    if let Some(path) = &args.plot {
+        let svg = phugoid::plot::flying_qualities_figure(&aircraft.name, &data, &assessment)
+            .map_err(Failure::analysis)?;
+        std::fs::write(path, svg)
+            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+    }
     let output = match args.format {
         Format::Table => {
             let mut t = quality::assessment_table(&assessment);

@@ -38,6 +38,14 @@ pub struct ModesArgs {
     /// Time step of the response.
     #[arg(long, default_value_t = 0.05)]
     dt: f64,
+    /// Write an SVG figure: the pole map of each model, the --plot-argand diagram and the
+    /// --response time history.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<std::path::PathBuf>,
+    /// Add to --plot the Argand diagram of this mode's eigenvector (Durham fig. 10.1);
+    /// --scaled scales its states.
+    #[arg(long, value_name = "MODE", requires = "plot")]
+    plot_argand: Option<usize>,
 }
 
 #[derive(Serialize)]
@@ -153,6 +161,23 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
             approximations,
             response,
         });
+    }
+    if let Some(path) = &args.plot {
+        let items: Vec<_> = json
+            .iter()
+            .map(|m| phugoid::plot::ModelPlot {
+                analysis: &m.analysis,
+                response: m.response.as_ref(),
+            })
+            .collect();
+        let svg = phugoid::plot::modes_figure(&items, args.plot_argand, scaling.as_ref()).map_err(
+            |e| match e {
+                phugoid::plot::PlotError::NoSuchMode { .. } => Failure::input(e),
+                _ => Failure::analysis(e),
+            },
+        )?;
+        std::fs::write(path, svg)
+            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
     }
     match args.model.format {
         Format::Table => {
