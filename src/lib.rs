@@ -12,6 +12,7 @@ pub mod dynamics;
 pub mod eigen;
 pub mod linear;
 pub mod modes;
+pub mod orbital;
 pub mod plot;
 pub mod quality;
 pub mod report;
