@@ -16,13 +16,19 @@ use phugoid::linear::{self, Form, ModelOptions, StateSet};
 use phugoid::report::Format;
 use phugoid::units::{Dimension, UnitSystem};
 
+mod completions;
 mod flying_qualities;
+mod init;
 mod linearize;
+mod man;
 mod modes;
 mod transfer;
 
+use completions::CompletionsArgs;
 use flying_qualities::FlyingQualitiesArgs;
+use init::InitArgs;
 use linearize::LinearizeArgs;
+use man::ManArgs;
 use modes::ModesArgs;
 use transfer::TransferArgs;
 
@@ -93,6 +99,28 @@ enum Command {
         phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --response step --amplitude -1deg --duration 60 --format csv\n      \
             step response by exact zero-order-hold discretization")]
     Transfer(TransferArgs),
+    /// Write a commented starter aircraft file that loads as it is.
+    #[command(after_help = "Examples:\n  \
+        phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
+            a light airplane with illustrative numbers; replace them with your data\n  \
+        phugoid init - > my-aircraft.toml\n      \
+            the same file on stdout\n\n\
+        Every key: docs/aircraft-format.md; editor completion: docs/aircraft.schema.json")]
+    Init(InitArgs),
+    /// Shell completion script (bash, zsh, fish, powershell, elvish) on stdout.
+    #[command(after_help = "Examples:\n  \
+        phugoid completions bash > ~/.local/share/bash-completion/completions/phugoid\n  \
+        phugoid completions zsh > ~/.zfunc/_phugoid      (with fpath+=~/.zfunc in .zshrc)\n  \
+        phugoid completions fish > ~/.config/fish/completions/phugoid.fish\n  \
+        phugoid completions powershell >> $PROFILE")]
+    Completions(CompletionsArgs),
+    /// Man page (roff) generated from this command-line definition.
+    #[command(after_help = "Examples:\n  \
+        phugoid man | man -l -\n      \
+            read phugoid(1) now\n  \
+        phugoid man --out-dir ~/.local/share/man/man1\n      \
+            install phugoid.1 and phugoid-SUBCOMMAND.1 pages")]
+    Man(ManArgs),
 }
 
 /// Options shared by every command that reads an aircraft file.
@@ -149,6 +177,9 @@ pub fn run() -> i32 {
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
         Command::Transfer(args) => transfer::run(&args),
+        Command::Init(args) => init::run(&args),
+        Command::Completions(args) => completions::run(&args),
+        Command::Man(args) => man::run(&args),
     };
     match result {
         Ok(output) => {

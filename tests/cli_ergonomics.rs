@@ -1,0 +1,150 @@
+//! Ergonomics: the starter aircraft file of `phugoid init` loads and analyses cleanly;
+//! completions and man pages are generated from the CLI definition; every subcommand's
+//! `--help` carries a worked example.
+
+mod common;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn phugoid() -> Command {
+    Command::cargo_bin("phugoid").unwrap()
+}
+
+/// Every subcommand, as `phugoid --help` lists it.
+const SUBCOMMANDS: [&str; 8] = [
+    "linearize",
+    "modes",
+    "flying-qualities",
+    "transfer",
+    "init",
+    "completions",
+    "man",
+    "help",
+];
+
+#[test]
+fn init_writes_a_file_that_linearizes_without_warnings() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("starter.toml");
+    phugoid()
+        .arg("init")
+        .arg(&file)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("phugoid linearize"));
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.starts_with("# Starter aircraft file"));
+    assert!(text.contains("ILLUSTRATIVE"));
+    phugoid()
+        .arg("linearize")
+        .arg(&file)
+        .assert()
+        .success()
+        .stderr(predicate::str::is_empty())
+        .stdout(predicate::str::contains("Starter airplane"));
+    // The analyses run on it too, and find the classical modes.
+    phugoid().arg("modes").arg(&file).assert().success().stdout(
+        predicate::str::contains("short period")
+            .and(predicate::str::contains("phugoid"))
+            .and(predicate::str::contains("Dutch roll"))
+            .and(predicate::str::contains("spiral")),
+    );
+    phugoid()
+        .arg("flying-qualities")
+        .arg(&file)
+        .args(["--class", "I", "--phase", "CR"])
+        .assert()
+        .success();
+    // It loads through the library as well, as a derivative model.
+    let ac = phugoid::aircraft::load(&file).unwrap();
+    assert!(ac.warnings.is_empty(), "{:?}", ac.warnings);
+    assert!(matches!(ac.model, phugoid::aircraft::Model::Derivatives(_)));
+}
+
+#[test]
+fn init_does_not_overwrite_without_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mine.toml");
+    std::fs::write(&file, "precious").unwrap();
+    phugoid()
+        .arg("init")
+        .arg(&file)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--force"));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "precious");
+    phugoid()
+        .arg("init")
+        .arg(&file)
+        .arg("--force")
+        .assert()
+        .success();
+    assert!(
+        std::fs::read_to_string(&file)
+            .unwrap()
+            .contains("[derivatives]")
+    );
+}
+
+#[test]
+fn init_dash_prints_the_same_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("a.toml");
+    phugoid().arg("init").arg(&file).assert().success();
+    let out = phugoid().args(["init", "-"]).assert().success();
+    assert_eq!(
+        String::from_utf8(out.get_output().stdout.clone()).unwrap(),
+        std::fs::read_to_string(&file).unwrap()
+    );
+}
+
+#[test]
+fn completions_cover_every_subcommand() {
+    for shell in ["bash", "zsh", "fish", "powershell", "elvish"] {
+        let out = phugoid().args(["completions", shell]).assert().success();
+        let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+        for sub in ["linearize", "modes", "flying-qualities", "init", "man"] {
+            assert!(text.contains(sub), "{shell} completion lacks {sub}");
+        }
+        assert!(text.contains("--plot"), "{shell} completion lacks --plot");
+    }
+    phugoid().args(["completions", "tcsh"]).assert().code(2);
+}
+
+#[test]
+fn man_pages_are_generated() {
+    phugoid().arg("man").assert().success().stdout(
+        predicate::str::contains(".TH phugoid 1").and(predicate::str::contains("linearize")),
+    );
+    let dir = tempfile::tempdir().unwrap();
+    phugoid()
+        .arg("man")
+        .arg("--out-dir")
+        .arg(dir.path())
+        .assert()
+        .success();
+    for sub in SUBCOMMANDS.iter().filter(|s| **s != "help") {
+        let page = dir.path().join(format!("phugoid-{sub}.1"));
+        let text = std::fs::read_to_string(&page).unwrap();
+        assert!(
+            text.contains(&format!(".TH phugoid-{sub} 1")),
+            "{sub}: {text}"
+        );
+    }
+}
+
+#[test]
+fn every_subcommand_help_has_a_worked_example() {
+    let out = phugoid().arg("--help").assert().success();
+    let top = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    for sub in SUBCOMMANDS {
+        assert!(top.contains(sub), "phugoid --help does not list {sub}");
+    }
+    for sub in SUBCOMMANDS.iter().filter(|s| **s != "help") {
+        phugoid().args([sub, "--help"]).assert().success().stdout(
+            predicate::str::contains("Examples:")
+                .and(predicate::str::contains(format!("phugoid {sub}"))),
+        );
+    }
+}
