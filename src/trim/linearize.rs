@@ -1,0 +1,197 @@
+//! Numerical linearization of the nonlinear equations of motion about any state and control
+//! (Durham ch. 8: A = ∂f/∂x, B = ∂f/∂u at the reference), by central differences.
+//!
+//! Step choice: h_j = 10⁻⁵ · max(|x_j|, s_j) with s_j a typical magnitude of the variable
+//! (1 m/s for velocities, 0.1 rad/s for rates, 0.1 rad for angles, 100 m for positions, 1
+//! for engine states and fractions, 0.01 rad for surfaces, 1 N for thrust increments). The
+//! central-difference truncation error is O(h²) ≈ 10⁻¹⁰ relative, round-off ≈ ε/h ≈ 10⁻¹¹;
+//! [`Linearization::accuracy`] estimates the actual error as the largest change of any
+//! entry when the steps are halved (Richardson), relative to the largest entry of its row.
+//! Across a table breakpoint the model has a kink and the derivative is the mean of the
+//! one-sided slopes.
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use crate::dynamics::{self, ControlKind, DynamicsError, NonlinearModel};
+use crate::linear::{LinearModels, Signal, SignalKind, StateSpace};
+
+/// The full Jacobians and their accuracy estimate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Linearization {
+    /// Full model: all states (rigid body and engines), all controls.
+    pub full: StateSpace,
+    /// Largest estimated error of an entry, relative to the largest entry of its row.
+    pub accuracy: f64,
+}
+
+fn state_scale(j: usize) -> f64 {
+    match j {
+        0..=2 => 1.0,
+        3..=5 => 0.1,
+        6..=8 => 0.1,
+        9..=11 => 100.0,
+        _ => 1.0,
+    }
+}
+
+fn jacobians(
+    model: &NonlinearModel,
+    x: &[f64],
+    u: &[f64],
+    factor: f64,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), DynamicsError> {
+    let n = x.len();
+    let m = u.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DMatrix::zeros(n, m);
+    for j in 0..n {
+        let h = factor * x[j].abs().max(state_scale(j));
+        let mut xp = x.to_vec();
+        let mut xm = x.to_vec();
+        xp[j] += h;
+        xm[j] -= h;
+        let fp = model.evaluate(&xp, u)?.xdot;
+        let fm = model.evaluate(&xm, u)?.xdot;
+        for i in 0..n {
+            a[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    for j in 0..m {
+        let s = match model.controls[j].kind {
+            ControlKind::Angle => 0.01,
+            ControlKind::Fraction => 1.0,
+            ControlKind::Force => 1.0,
+        };
+        let h = factor * u[j].abs().max(s);
+        let mut up = u.to_vec();
+        let mut um = u.to_vec();
+        up[j] += h;
+        um[j] -= h;
+        let fp = model.evaluate(x, &up)?.xdot;
+        let fm = model.evaluate(x, &um)?.xdot;
+        for i in 0..n {
+            b[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    Ok((a, b))
+}
+
+fn control_signal(model: &NonlinearModel, j: usize) -> Signal {
+    let c = &model.controls[j];
+    let unit = match c.kind {
+        ControlKind::Angle => "rad",
+        ControlKind::Fraction => "1",
+        ControlKind::Force => "N",
+    };
+    let mut s = Signal::new(&c.name, unit);
+    if let Some(role) = c.role {
+        s.kind = match role {
+            crate::aircraft::ControlRole::Thrust => SignalKind::ThrustControl,
+            crate::aircraft::ControlRole::Pitch => SignalKind::PitchControl,
+            crate::aircraft::ControlRole::Roll => SignalKind::RollControl,
+            crate::aircraft::ControlRole::Yaw => SignalKind::YawControl,
+        };
+    }
+    s
+}
+
+/// Linearize ẋ = f(x, u) about (x, u): the full model with all states and controls.
+pub fn linearize(
+    model: &NonlinearModel,
+    x: &[f64],
+    u: &[f64],
+) -> Result<Linearization, DynamicsError> {
+    let (a, b) = jacobians(model, x, u, 1e-5)?;
+    let (a2, b2) = jacobians(model, x, u, 0.5e-5)?;
+    let mut accuracy: f64 = 0.0;
+    for i in 0..a.nrows() {
+        let scale = a
+            .row(i)
+            .iter()
+            .chain(b.row(i).iter())
+            .fold(0.0f64, |s, v| s.max(v.abs()));
+        if scale == 0.0 {
+            continue;
+        }
+        for j in 0..a.ncols() {
+            accuracy = accuracy.max((a[(i, j)] - a2[(i, j)]).abs() / scale);
+        }
+        for j in 0..b.ncols() {
+            accuracy = accuracy.max((b[(i, j)] - b2[(i, j)]).abs() / scale);
+        }
+    }
+    let states = model
+        .state_labels()
+        .iter()
+        .map(|(n, u)| Signal::new(n, u))
+        .collect();
+    let inputs = (0..u.len()).map(|j| control_signal(model, j)).collect();
+    Ok(Linearization {
+        full: StateSpace {
+            name: "full".to_string(),
+            states,
+            inputs,
+            a: a2,
+            b: b2,
+            time_unit: "s".to_string(),
+        },
+        accuracy,
+    })
+}
+
+/// The body-axis longitudinal (u, w, q, θ) and lateral-directional (v, p, r, φ) blocks of a
+/// full linearization, with inputs (thrust, pitch) and (roll, yaw) controls — the shape of
+/// [`crate::linear::linearize`]. Valid as a decoupled pair when the trim is symmetric
+/// (straight, wings-level, no sideslip); use [`Linearization::full`] otherwise.
+pub fn blocks(model: &NonlinearModel, lin: &Linearization) -> LinearModels {
+    use crate::aircraft::ControlRole::*;
+    let full = &lin.full;
+    let pick = |name: &str, si: &[usize], roles: &[crate::aircraft::ControlRole]| {
+        let ui: Vec<usize> = roles
+            .iter()
+            .filter_map(|&r| model.control_index(r))
+            .collect();
+        StateSpace {
+            name: name.to_string(),
+            states: si.iter().map(|&i| full.states[i].clone()).collect(),
+            inputs: ui.iter().map(|&j| full.inputs[j].clone()).collect(),
+            a: DMatrix::from_fn(si.len(), si.len(), |r, c| full.a[(si[r], si[c])]),
+            b: DMatrix::from_fn(si.len(), ui.len(), |r, c| full.b[(si[r], ui[c])]),
+            time_unit: "s".to_string(),
+        }
+    };
+    LinearModels {
+        longitudinal: pick(
+            "longitudinal",
+            &[dynamics::U, dynamics::W, dynamics::Q, dynamics::THETA],
+            &[Thrust, Pitch],
+        ),
+        lateral: pick(
+            "lateral",
+            &[dynamics::V, dynamics::P, dynamics::R, dynamics::PHI],
+            &[Roll, Yaw],
+        ),
+    }
+}
+
+/// The largest coupling between the longitudinal and lateral-directional blocks of a full
+/// linearization, relative to the largest entry of the row: ≈ 0 when they decouple.
+pub fn coupling(lin: &Linearization) -> f64 {
+    let long = [dynamics::U, dynamics::W, dynamics::Q, dynamics::THETA];
+    let lat = [dynamics::V, dynamics::P, dynamics::R, dynamics::PHI];
+    let a = &lin.full.a;
+    let mut worst: f64 = 0.0;
+    for (rows, cols) in [(&long, &lat), (&lat, &long)] {
+        for &i in rows.iter() {
+            let scale = a.row(i).iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            if scale == 0.0 {
+                continue;
+            }
+            for &j in cols.iter() {
+                worst = worst.max(a[(i, j)].abs() / scale);
+            }
+        }
+    }
+    worst
+}
