@@ -85,6 +85,10 @@ pub struct TransferArgs {
     /// Limit an input of the time response: NAME=MIN:MAX in the input's unit. Repeatable.
     #[arg(long, value_name = "NAME=MIN:MAX", allow_hyphen_values = true)]
     limit: Vec<String>,
+    /// Write an SVG figure: the pole-zero map of each model, with Bode magnitude and phase
+    /// (--bode) and the time response (--response) when asked for.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<std::path::PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -376,6 +380,19 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         });
     }
 
+    if let Some(path) = &args.plot {
+        let items: Vec<_> = json
+            .iter()
+            .map(|m| phugoid::plot::TransferPlot {
+                set: &m.transfer_functions,
+                bode: &m.bode,
+                response: m.response.as_ref(),
+            })
+            .collect();
+        let svg = phugoid::plot::transfer_figure(&items).map_err(Failure::analysis)?;
+        std::fs::write(path, svg)
+            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+    }
     match args.model.format {
         Format::Table => {
             let heading = flight_condition_line(&aircraft, units);

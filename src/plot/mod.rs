@@ -12,9 +12,11 @@ use thiserror::Error;
 
 pub mod modes;
 pub mod quality;
+pub mod transfer;
 
 pub use modes::{ModelPlot, modes_figure};
 pub use quality::flying_qualities_figure;
+pub use transfer::{TransferPlot, transfer_figure};
 
 /// Why a figure could not be drawn.
 #[derive(Debug, Clone, PartialEq, Error)]

@@ -4,6 +4,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::RGBColor;
 
 use super::{
     FONT, LABEL_SIZE, PlotError, Rendered, TICK_SIZE, TITLE_SIZE, check_finite, color, draw_legend,
@@ -325,12 +326,6 @@ where
     let n = r.states.len();
     let (rows, _) = area.split_vertically(TRACE_H * n as u32);
     let panels = rows.split_evenly((n.max(1), 1));
-    let t_end = r.time.last().copied().unwrap_or(0.0);
-    let (t0, t1) = if t_end > 0.0 {
-        (0.0, t_end)
-    } else {
-        (0.0, 1.0)
-    };
     for (j, (s, panel)) in r.states.iter().zip(&panels).enumerate() {
         let series: Vec<(f64, f64)> = r
             .time
@@ -338,48 +333,72 @@ where
             .zip(&r.values)
             .filter_map(|(&t, x)| x.get(j).map(|&v| (t, v)))
             .collect();
-        let (lo, hi) = series
-            .iter()
-            .fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
-        let (lo, hi) = padded(lo, hi, 0.08);
-        let mut builder = ChartBuilder::on(panel);
-        builder
-            .margin_left(14)
-            .margin_right(14)
-            .margin_top(6)
-            .x_label_area_size(40)
-            .y_label_area_size(70);
-        if j == 0 {
-            builder.caption(
-                format!("{} model: initial-condition response", r.model),
-                (FONT, TITLE_SIZE - 2),
-            );
-        }
-        let mut chart = builder.build_cartesian_2d(t0..t1, lo..hi).rendered()?;
-        chart
-            .configure_mesh()
-            .x_desc(format!("time t ({})", r.time_unit))
-            .y_desc(format!("{} ({})", s.name, s.unit))
-            .axis_desc_style((FONT, LABEL_SIZE))
-            .label_style((FONT, TICK_SIZE))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
-            .y_labels(5)
-            .bold_line_style(BLACK.mix(0.12))
-            .light_line_style(BLACK.mix(0.04))
-            .draw()
-            .rendered()?;
-        let col = color(j);
-        chart
-            .draw_series(LineSeries::new(series, col.stroke_width(2)))
-            .rendered()?
-            .label(format!("{} ({})", s.name, s.unit))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x - 8, y), (x + 8, y)], col.stroke_width(2))
-            });
-        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        let title = (j == 0).then(|| format!("{} model: initial-condition response", r.model));
+        trace_panel(
+            panel,
+            title,
+            &series,
+            &format!("{} ({})", s.name, s.unit),
+            &r.time_unit,
+            color(j),
+        )?;
     }
     Ok(())
+}
+
+/// One time-history panel: `series` against time, labelled `label` on the y axis and in
+/// the legend, with an optional caption.
+pub(crate) fn trace_panel<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    title: Option<String>,
+    series: &[(f64, f64)],
+    label: &str,
+    time_unit: &str,
+    col: RGBColor,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let t_end = series.last().map_or(0.0, |p| p.0);
+    let (t0, t1) = if t_end > 0.0 {
+        (series.first().map_or(0.0, |p| p.0.min(0.0)), t_end)
+    } else {
+        (0.0, 1.0)
+    };
+    let (lo, hi) = series
+        .iter()
+        .fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (lo, hi) = padded(lo, hi, 0.08);
+    let mut builder = ChartBuilder::on(panel);
+    builder
+        .margin_left(14)
+        .margin_right(14)
+        .margin_top(6)
+        .x_label_area_size(40)
+        .y_label_area_size(70);
+    if let Some(t) = title {
+        builder.caption(t, (FONT, TITLE_SIZE - 2));
+    }
+    let mut chart = builder.build_cartesian_2d(t0..t1, lo..hi).rendered()?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("time t ({time_unit})"))
+        .y_desc(label)
+        .axis_desc_style((FONT, LABEL_SIZE))
+        .label_style((FONT, TICK_SIZE))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .y_labels(5)
+        .bold_line_style(BLACK.mix(0.12))
+        .light_line_style(BLACK.mix(0.04))
+        .draw()
+        .rendered()?;
+    chart
+        .draw_series(LineSeries::new(series.iter().copied(), col.stroke_width(2)))
+        .rendered()?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x - 8, y), (x + 8, y)], col.stroke_width(2)));
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight)
 }
 
 #[cfg(test)]
