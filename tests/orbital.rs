@@ -208,3 +208,349 @@ fn jacobian_matches_numerical_jacobian_of_eqs_1_to_6() {
     }
     println!("5x5 Jacobian vs numerical Jacobian of eqs. 1-6: worst entry-wise rel {worst:.2e}");
 }
+
+/// Characteristic polynomial of a 3×3 matrix: λ³ − tr λ² + (sum of principal 2×2 minors) λ − det.
+fn char_poly3(m: &Matrix3<f64>) -> [f64; 3] {
+    let tr = m.trace();
+    let minors = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)] + m[(0, 0)] * m[(2, 2)]
+        - m[(0, 2)] * m[(2, 0)]
+        + m[(1, 1)] * m[(2, 2)]
+        - m[(1, 2)] * m[(2, 1)];
+    [-tr, minors, -m.determinant()]
+}
+
+fn sorted_eigenvalues(m: DMatrix<f64>) -> Vec<Complex<f64>> {
+    let mut l = eigen::eigenvalues(&m).expect("eigenvalues");
+    l.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    l
+}
+
+/// Eqs. 43–46: the characteristic polynomial of A_TT (computed from the matrix) is
+/// λ³ + a₂λ² + λ + a₀ with a₂ = −Kω²X_u and a₀ = K[2s²σ₁X_r − (ω² − 2)X_u] — in particular the
+/// λ coefficient is exactly 1 (this is eq. 28 for ω²) — and [`Cubic::roots`] agrees with the
+/// eigenvalues of A_TT.
+#[test]
+fn cubic_43_is_the_characteristic_polynomial_of_a_tt() {
+    let v = etkin();
+    let mut worst_root: f64 = 0.0;
+    for h in [0.0, 20e3, 50e3, 80e3, 100e3, 140e3, 200e3, 400e3] {
+        let o = orbit(&v, h);
+        for law in laws() {
+            let a = linear::jacobian(&o, &v, &law);
+            let tt = linear::translational_block(&a);
+            let [c2, c1, c0] = char_poly3(&tt);
+            let cubic = Cubic::new(&o, law.x_u, law.x_r);
+            let scale = 1.0 + o.k * o.omega_sq * 10.0 + o.k * o.sigma1.abs() * 10.0;
+            assert!(
+                (c1 - 1.0).abs() < 1e-12 * (1.0 + o.sigma1.abs()),
+                "{h}: lambda coefficient {c1}"
+            );
+            assert!(
+                (c2 - cubic.a2).abs() < 1e-12 * scale,
+                "{h}: a2 {c2} vs {}",
+                cubic.a2
+            );
+            assert!(
+                (c0 - cubic.a0).abs() < 1e-12 * scale,
+                "{h}: a0 {c0} vs {}",
+                cubic.a0
+            );
+            let mut ours: Vec<Complex<f64>> = cubic.roots().to_vec();
+            ours.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+            let eig = sorted_eigenvalues(DMatrix::from_fn(3, 3, |i, j| tt[(i, j)]));
+            for (x, y) in ours.iter().zip(&eig) {
+                worst_root = worst_root.max((x - y).norm());
+                assert!(
+                    (x - y).norm() < 1e-10,
+                    "{h} {law:?}: root {x} vs eigenvalue {y}"
+                );
+            }
+        }
+    }
+    println!("cubic roots vs eigenvalues of A_TT: worst |difference| {worst_root:.1e}");
+}
+
+/// The cubic solver on hard cases: three real roots (|X_u| beyond bound 55), roots on the
+/// imaginary axis, tiny coefficients; every root satisfies p(λ) ≈ 0 and Vieta's relations.
+#[test]
+fn cubic_roots_are_accurate_everywhere() {
+    for (a2, a0) in [
+        (0.0, 0.0),
+        (1e-12, -3e-13),
+        (5.0, 0.1),
+        (-30.0, 2.0),
+        (40.0, -40.0),
+        (2.0, 2.0),
+        (-1e-6, 1e-6),
+        (1e3, 1e-3),
+    ] {
+        let c = Cubic { a2, a0 };
+        let r = c.roots();
+        let sum = r[0] + r[1] + r[2];
+        let pairs = r[0] * r[1] + r[0] * r[2] + r[1] * r[2];
+        let prod = r[0] * r[1] * r[2];
+        let tol = 1e-12 * (1.0 + a2.abs()).powi(3);
+        assert!((sum + a2).norm() < tol, "({a2}, {a0}) sum {sum}");
+        assert!((pairs - 1.0).norm() < tol, "({a2}, {a0}) pairs {pairs}");
+        assert!((prod + a0).norm() < tol, "({a2}, {a0}) product {prod}");
+    }
+}
+
+/// Routh's count (eq. 43) equals the number of eigenvalues of A_TT with positive real part
+/// over the whole plane of engine possibilities at several altitudes (points within 1e-9 of
+/// the boundaries A and B skipped), and all four counts 0–3 occur (fig. 4).
+#[test]
+fn routh_count_matches_the_eigenvalues() {
+    let v = etkin();
+    let mut seen = [0usize; 4];
+    for h in [20e3, 50e3, 100e3, 146e3] {
+        let o = orbit(&v, h);
+        for i in 0..41 {
+            for j in 0..41 {
+                let x_u = -10.0 + 0.5 * i as f64;
+                let x_r = -10.0 + 0.5 * j as f64;
+                let c = Cubic::new(&o, x_u, x_r);
+                if c.a0.abs() < 1e-9 || (c.a2 - c.a0).abs() < 1e-9 {
+                    continue;
+                }
+                let law = ThrustLaw {
+                    x_u,
+                    x_r,
+                    thrust_alpha: 0.0,
+                };
+                let tt = linear::translational_block(&linear::jacobian(&o, &v, &law));
+                let n = eigen::eigenvalues(&DMatrix::from_fn(3, 3, |i, j| tt[(i, j)]))
+                    .expect("eig")
+                    .iter()
+                    .filter(|l| l.re > 0.0)
+                    .count();
+                assert_eq!(
+                    c.routh().right_half_plane as usize,
+                    n,
+                    "{h} m ({x_u}, {x_r})"
+                );
+                seen[n] += 1;
+            }
+        }
+    }
+    assert!(seen.iter().all(|n| *n > 0), "counts seen: {seen:?}");
+    println!("Routh vs eigenvalues: points with 0/1/2/3 RHP roots: {seen:?}");
+}
+
+/// Lines A and B (eq. 47): on line A (X_r = slope_A X_u) a₂ = a₀ and A_TT has the pair ±i;
+/// on line B (X_r = slope_B X_u) a₀ = 0 and a root is 0. Slope A > 0 always; slope B changes
+/// sign where ω² = 2.
+#[test]
+fn lines_a_and_b_are_the_stability_boundaries() {
+    let v = etkin();
+    for h in [10e3, 50e3, 90e3, 110e3, 150e3] {
+        let o = orbit(&v, h);
+        assert!(o.slope_a() > 0.0);
+        assert_eq!(o.slope_b() > 0.0, o.omega_sq < 2.0, "{h}");
+        assert!(o.slope_b() < o.slope_a(), "eq. 47 inequality at {h}");
+        for x_u in [-3.0, 1.5] {
+            let on_a = Cubic::new(&o, x_u, o.slope_a() * x_u);
+            assert!((on_a.a2 - on_a.a0).abs() <= 1e-12 * on_a.a2.abs());
+            let r = on_a.roots();
+            assert!(
+                r.iter()
+                    .any(|l| (l.re.abs() < 1e-9) && ((l.im.abs() - 1.0).abs() < 1e-9)),
+                "{h}: {r:?}"
+            );
+            let on_b = Cubic::new(&o, x_u, o.slope_b() * x_u);
+            assert!(on_b.a0.abs() <= 1e-12 * on_b.a2.abs().max(1e-300));
+            assert!(on_b.roots().iter().any(|l| l.norm() < 1e-12));
+        }
+    }
+}
+
+/// Eqs. 48–54: D₃ = PX_r² + 2QX_r + R equals Spiegel's discriminant Q³ + R² of the cubic (the
+/// paper's ref. 17) computed from a₂ and a₀; Δ = Q² − PR equals its closed form (54); D₃ > 0
+/// exactly when A_TT has a complex pair; for |X_u| < √3/(Kω²) (55) D₃ > 0 for every X_r;
+/// the two forms of the bound (55) agree.
+#[test]
+fn discriminant_48_to_55() {
+    let v = etkin();
+    let mut checked = 0;
+    for h in [0.0, 20e3, 50e3, 100e3] {
+        let o = orbit(&v, h);
+        let bound = o.oscillatory_bound();
+        assert!((o.oscillatory_bound_eq55(&v) / bound - 1.0).abs() < 1e-12);
+        for x_u in [
+            -2.0 * bound,
+            -1.1 * bound,
+            -0.5 * bound,
+            -2.0,
+            0.3,
+            0.9 * bound,
+            1.5 * bound,
+        ] {
+            for x_r in [-1e4, -100.0, -1.0, 0.0, 1.0, 50.0, 3e3] {
+                let d = linear::discriminant(&o, x_u, x_r);
+                let spiegel = Cubic::new(&o, x_u, x_r).discriminant();
+                let scale = d.p * x_r * x_r + 2.0 * d.q.abs() * x_r.abs() + d.r.abs();
+                assert!(
+                    (d.d3 - spiegel).abs() <= 1e-11 * scale,
+                    "{h} ({x_u}, {x_r}): D3 {} vs {spiegel}",
+                    d.d3
+                );
+                let delta = d.q * d.q - d.p * d.r;
+                assert!(
+                    (delta - d.delta).abs() <= 1e-9 * (d.q * d.q).max(d.p * d.r.abs()),
+                    "{h}: Delta"
+                );
+                if x_u.abs() < bound {
+                    assert!(d.d3 > 0.0, "{h}: (55) violated at ({x_u}, {x_r})");
+                }
+                if d.d3.abs() > 1e-9 * scale {
+                    let r = Cubic::new(&o, x_u, x_r).roots();
+                    assert_eq!(d.d3 > 0.0, r[1].im != 0.0, "{h} ({x_u}, {x_r})");
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 100);
+}
+
+/// Approximations (59)–(62) against the roots of A_TT, with their exact leading error terms:
+/// from λ = −a₀ − a₂λ² − λ³, λ_H = −a₀ + a₀²(a₀ − a₂) + O(ε⁴), and from the sum of the roots
+/// ξ_Ph = −(a₂ + λ_H)/2, so (59) and (60) are accurate to third order in ε = max(|a₂|, |a₀|);
+/// from ω_Ph² = 1 − ξ² − 2ξλ_H (exact), the derived (62) is accurate to O(ε⁴) while the
+/// printed (62) is off by the second-order term itself. Checked over 0–200 km for the
+/// turbojet (the paper's figs. 11–13), the rocket, and two other engines.
+#[test]
+fn approximations_59_to_62_to_their_order() {
+    let v = etkin();
+    let (mut w59, mut w60, mut w62, mut w62p) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    let mut h = 0.0;
+    while h <= 200e3 {
+        let o = orbit(&v, h);
+        for law in laws() {
+            let c = Cubic::new(&o, law.x_u, law.x_r);
+            let r = c.roots();
+            if r[1].im == 0.0 {
+                continue;
+            }
+            let ap = linear::approximations(&o, &v, law.x_u, law.x_r);
+            let eps = c.a2.abs().max(c.a0.abs());
+            if eps > 0.2 {
+                continue; // outside the small-K regime (rocket near 100 km: ε ≈ 0.16 is kept)
+            }
+            let lead = c.a0 * c.a0 * (c.a0 - c.a2);
+            let e59 = r[0].re - ap.height;
+            assert!(
+                (e59 - lead).abs() <= 10.0 * eps.powi(4) + 1e-15,
+                "{h} {law:?}: (59) error {e59:e} vs lead {lead:e}"
+            );
+            let e60 = r[1].re - ap.phugoid_real;
+            assert!(
+                (e60 + lead / 2.0).abs() <= 10.0 * eps.powi(4) + 1e-15,
+                "{h} {law:?}: (60)"
+            );
+            let e62 = r[1].im - ap.phugoid_frequency_second_order;
+            assert!(
+                e62.abs() <= 10.0 * eps.powi(4) + 1e-15,
+                "{h} {law:?}: (62) {e62:e}"
+            );
+            let e62p = r[1].im - ap.phugoid_frequency_eq62_as_printed;
+            let second = ap.phugoid_frequency_second_order - 1.0;
+            if second.abs() > 1e3 * eps.powi(4) {
+                assert!(
+                    (e62p + second).abs() <= 10.0 * eps.powi(4) + 1e-15,
+                    "{h}: printed (62) error is its own 2nd-order term"
+                );
+            }
+            w59 = w59.max((e59 / r[0].re).abs());
+            w60 = w60.max((e60 / r[1].re).abs());
+            w62 = w62.max(e62.abs());
+            w62p = w62p.max(e62p.abs());
+        }
+        h += 5e3;
+    }
+    println!(
+        "approximations vs A_TT roots, 0-200 km: (59) max rel {w59:.2e}, (60) max rel {w60:.2e}, \
+         derived (62) max abs {w62:.2e}, printed (62) max abs {w62p:.2e}"
+    );
+}
+
+/// Eq. 65 (period to first order in K) against the A_TT phugoid period, the turbojet over
+/// 0–200 km (fig. 13): relative error ≤ the second-order frequency term (62) plus O(ε⁴); and
+/// eqs. 63–64 equal ln 2 over (59)–(60) converted to real time.
+#[test]
+fn approximations_63_to_65_in_real_time() {
+    let v = etkin();
+    let mut worst: f64 = 0.0;
+    let mut h = 0.0;
+    while h <= 200e3 {
+        let o = orbit(&v, h);
+        let law = ThrustLaw::TURBOJET;
+        let ap = linear::approximations(&o, &v, law.x_u, law.x_r);
+        let a = linear::analyze_orbit(&v, &o, &law).expect("analysis");
+        let ph = a
+            .modes
+            .translational
+            .iter()
+            .find(|r| r.mode == ModeName::Phugoid)
+            .expect("phugoid");
+        let period = ph.period_s.expect("oscillatory");
+        let rel = (ap.phugoid_period_s / period - 1.0).abs();
+        let second = (ap.phugoid_frequency_second_order - 1.0).abs();
+        let c = Cubic::new(&o, law.x_u, law.x_r);
+        let eps = c.a2.abs().max(c.a0.abs());
+        assert!(
+            rel <= 1.01 * second + 10.0 * eps.powi(4) + 1e-14,
+            "{h}: (65) rel {rel:e}, second-order term {second:e}"
+        );
+        worst = worst.max(rel);
+        let ln2 = std::f64::consts::LN_2;
+        assert!(
+            (ap.height_time_to_double_s / (ln2 * o.time_unit_s / ap.height) - 1.0).abs() < 1e-12
+        );
+        assert!(
+            (ap.phugoid_time_to_double_s / (ln2 * o.time_unit_s / ap.phugoid_real) - 1.0).abs()
+                < 1e-12
+        );
+        h += 5e3;
+    }
+    println!("(65) vs A_TT phugoid period, turbojet 0-200 km: max rel {worst:.2e}");
+}
+
+/// Eqs. 66–69 against the eigenvalues of A_RR.
+#[test]
+fn angle_of_attack_66_to_69() {
+    let v = etkin();
+    for h in [0.0, 30e3, 80e3, 120e3, 146e3, 155e3, 170e3, 300e3] {
+        let o = orbit(&v, h);
+        let a = linear::jacobian(&o, &v, &ThrustLaw::ROCKET);
+        let rr = linear::rotational_block(&a);
+        let eig = sorted_eigenvalues(DMatrix::from_fn(2, 2, |i, j| rr[(i, j)]));
+        let aa = linear::angle_of_attack(&o, &v);
+        match aa.frequency {
+            Some(w) => {
+                assert!((eig[1].re - aa.real).abs() <= 1e-12 * eig[1].norm(), "{h}");
+                assert!(
+                    (eig[1].im - w).abs() <= 1e-10 * eig[1].norm(),
+                    "{h}: {} vs {w}",
+                    eig[1].im
+                );
+            }
+            None => {
+                assert_eq!(eig[0].im, 0.0, "{h}: real pair expected");
+                assert!(((eig[0].re + eig[1].re) / 2.0 - aa.real).abs() <= 1e-10 * eig[1].norm());
+            }
+        }
+    }
+    // Eq. 70: far above the atmosphere, λ_AA → ±(3(C − A)/B)^½ = ±(−3k₀)^½.
+    let v62 = etkin_with(AtmosphereModel::Ussa1976);
+    let o = orbit(&v62, 1_000e3);
+    let a = linear::jacobian(&o, &v62, &ThrustLaw::ROCKET);
+    let rr = linear::rotational_block(&a);
+    let eig = sorted_eigenvalues(DMatrix::from_fn(2, 2, |i, j| rr[(i, j)]));
+    let limit = (-3.0 * v62.inertia_ratio).sqrt();
+    assert!(
+        (eig[1].re / limit - 1.0).abs() < 1e-3,
+        "{} vs {limit}",
+        eig[1].re
+    );
+}

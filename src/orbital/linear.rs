@@ -217,7 +217,9 @@ pub struct Routh {
 pub struct Discriminant {
     /// P = K² s⁴ σ₁² (eq. 49).
     pub p: f64,
-    /// Q = (ω²/3 + K²ω⁶X_u²/27 − 1) K² s² σ₁ X_u (eq. 50).
+    /// Q = (1 − ω²/3 − K²ω⁶X_u²/27) K² s² σ₁ X_u: eq. 50 with the sign the derivation from
+    /// Spiegel's discriminant gives (the extracted eq. 50 has the opposite sign: expanding
+    /// (9a₂ − 27a₀ − 2a₂³)²/2916 the X_r-linear term is −(K²ω⁶X_u²/27 + ω²/3 − 1)K²s²σ₁X_u · 2X_r).
     pub q: f64,
     /// R = ((ω² − 2)/27) K⁴ω⁶X_u⁴ + (2ω⁴/27 − 2ω²/3 + 1) K² X_u² + 1/27 (eq. 51).
     pub r: f64,
@@ -235,7 +237,7 @@ pub fn discriminant(orbit: &ReferenceOrbit, x_u: f64, x_r: f64) -> Discriminant 
     let k2 = k * k;
     let w6 = w2 * w2 * w2;
     let p = k2 * s2 * s2 * sigma1 * sigma1;
-    let q = (w2 / 3.0 + k2 * w6 * x_u * x_u / 27.0 - 1.0) * k2 * s2 * sigma1 * x_u;
+    let q = (1.0 - w2 / 3.0 - k2 * w6 * x_u * x_u / 27.0) * k2 * s2 * sigma1 * x_u;
     let r = (w2 - 2.0) / 27.0 * k2 * k2 * w6 * x_u.powi(4)
         + (2.0 * w2 * w2 / 27.0 - 2.0 * w2 / 3.0 + 1.0) * k2 * x_u * x_u
         + 1.0 / 27.0;
