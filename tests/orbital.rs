@@ -554,3 +554,194 @@ fn angle_of_attack_66_to_69() {
         eig[1].re
     );
 }
+
+/// Acceptance, the paper's conclusions for Etkin's vehicle ("Interpretation of Stability
+/// Results"), from the A_TT roots and the 5×5 roots: the rocket (−2, 1) has an unstable
+/// height mode at every altitude and a well-damped phugoid — its phugoid decay rate is
+/// "a couple of orders of magnitude" that of the turbojet above ~40 km; the turbojet (−2, 0)
+/// has a stable height mode exactly below the critical altitude (ω² > 2) and a poorly damped
+/// phugoid (damping ratio below 0.002 from 30 km up).
+#[test]
+fn rocket_and_turbojet_conclusions() {
+    let v = etkin();
+    let critical = sweep::sweep(
+        &v,
+        &Steps::new(60e3, 140e3, 1e3).expect("range"),
+        &ThrustLaw::TURBOJET,
+    )
+    .expect("sweep")
+    .omega_sq_two_altitude_m
+    .expect("omega^2 = 2 inside 60-140 km");
+    let mut h = 0.0;
+    let mut min_ratio = f64::INFINITY;
+    while h <= 200e3 {
+        let o = orbit(&v, h);
+        let rocket = sweep::point(&v, h, &ThrustLaw::ROCKET).expect("rocket");
+        let jet = sweep::point(&v, h, &ThrustLaw::TURBOJET).expect("turbojet");
+        let rh = rocket
+            .root(RootSet::Translational, ModeName::Height)
+            .expect("height");
+        assert!(rh.real > 0.0, "{h}: rocket height mode must be unstable");
+        let jh = jet
+            .root(RootSet::Translational, ModeName::Height)
+            .expect("height");
+        if (h - critical).abs() > 500.0 {
+            assert_eq!(
+                jh.real < 0.0,
+                h < critical,
+                "{h}: turbojet height mode vs critical altitude {critical}"
+            );
+            assert_eq!(o.omega_sq > 2.0, h < critical);
+        }
+        let rp = rocket
+            .root(RootSet::Translational, ModeName::Phugoid)
+            .expect("phugoid");
+        let jp = jet
+            .root(RootSet::Translational, ModeName::Phugoid)
+            .expect("phugoid");
+        assert!(
+            rp.real < 0.0 && jp.real < 0.0,
+            "{h}: both phugoids stable (A_TT)"
+        );
+        assert!(
+            rp.real < jp.real,
+            "{h}: the rocket's phugoid is better damped"
+        );
+        if h >= 30e3 {
+            assert!(
+                jp.damping_ratio < 2e-3,
+                "{h}: turbojet phugoid zeta {}",
+                jp.damping_ratio
+            );
+        }
+        if (40e3..=140e3).contains(&h) {
+            min_ratio = min_ratio.min(rp.real / jp.real);
+        }
+        // The 5×5 matrix agrees on the signs of the height mode.
+        let r5 = rocket
+            .root(RootSet::Full, ModeName::Height)
+            .expect("5x5 height");
+        assert!(r5.real > 0.0);
+        h += 2e3;
+    }
+    assert!(
+        min_ratio > 50.0,
+        "rocket/turbojet phugoid decay ratio 40-140 km: {min_ratio}"
+    );
+    println!(
+        "critical altitude (omega^2 = 2) {:.3} km; rocket/turbojet phugoid decay-rate ratio over 40-140 km >= {min_ratio:.0}",
+        critical / 1e3
+    );
+}
+
+/// Acceptance: the phugoid period tends to the orbital period 2π(r₀/g₀)^½ as the altitude
+/// grows (Etkin; the paper's last section): |T_Ph/T_orbit − 1| decreases monotonically from
+/// 100 km up and is below 1e-3 at 200 km and 1e-6 at 1000 km (5×5 phugoid, USSA 1976).
+#[test]
+fn phugoid_period_tends_to_the_orbital_period() {
+    let v = etkin_with(AtmosphereModel::Ussa1976);
+    let mut previous = f64::INFINITY;
+    let mut at = Vec::new();
+    for h_km in [100, 150, 200, 300, 500, 700, 1000] {
+        let p = sweep::point(&v, h_km as f64 * 1e3, &ThrustLaw::ROCKET).expect("point");
+        let t = p
+            .root(RootSet::Full, ModeName::Phugoid)
+            .and_then(|r| r.period_s)
+            .expect("phugoid period");
+        let gap = (t / p.orbit.orbital_period_s - 1.0).abs();
+        assert!(gap < previous, "{h_km} km: {gap}");
+        previous = gap;
+        at.push((h_km, gap));
+    }
+    assert!(at[2].1 < 1e-3 && at[6].1 < 1e-6, "{at:?}");
+    println!("|T_Ph/T_orbit - 1|: {at:?}");
+}
+
+/// The ω² = 2 altitude is where ω²(h) = 2, and the near-resonance altitude is a local minimum
+/// of the gap between the two 5×5 frequencies; the block frequencies (A_TT phugoid, A_RR) cross
+/// within a few metres of it, the 5×5 frequencies never cross (fig. 15), and the 5×5 mode
+/// names swap there: below, the slower oscillation is the phugoid; above, the
+/// angle-of-attack mode.
+#[test]
+fn critical_and_near_resonance_altitudes() {
+    let v = etkin();
+    let s = sweep::sweep(
+        &v,
+        &Steps::new(80e3, 180e3, 1e3).expect("range"),
+        &ThrustLaw::TURBOJET,
+    )
+    .expect("sweep");
+    let h2 = s.omega_sq_two_altitude_m.expect("omega^2 = 2");
+    assert!((orbit(&v, h2).omega_sq - 2.0).abs() < 1e-5);
+    let res = s.near_resonance.expect("resonance");
+    let gap = |h: f64| {
+        let (lo, hi) = sweep::point(&v, h, &ThrustLaw::TURBOJET)
+            .expect("p")
+            .full_frequencies()
+            .expect("two");
+        hi - lo
+    };
+    let g0 = res.high_frequency - res.low_frequency;
+    assert!(g0 > 0.0 && g0 <= gap(res.altitude_m - 10.0) && g0 <= gap(res.altitude_m + 10.0));
+    let cross = s.block_crossing_altitude_m.expect("crossing");
+    assert!(
+        (cross - res.altitude_m).abs() < 50.0,
+        "{cross} vs {}",
+        res.altitude_m
+    );
+    let lower = |h: f64| {
+        let p = sweep::point(&v, h, &ThrustLaw::TURBOJET).expect("p");
+        let mut osc: Vec<_> = p
+            .modes
+            .full
+            .iter()
+            .filter(|r| r.imag > 0.0)
+            .copied()
+            .collect();
+        osc.sort_by(|a, b| a.imag.total_cmp(&b.imag));
+        osc[0].mode
+    };
+    assert_eq!(lower(res.altitude_m - 3e3), ModeName::Phugoid);
+    assert_eq!(lower(res.altitude_m + 3e3), ModeName::AngleOfAttack);
+    println!(
+        "omega^2 = 2 at {:.3} km (paper ~100 km); near resonance {:.3} km, 5x5 frequencies {:.6} / {:.6} (paper ~146 km); A_TT/A_RR crossing {:.3} km",
+        h2 / 1e3,
+        res.altitude_m / 1e3,
+        res.low_frequency,
+        res.high_frequency,
+        cross / 1e3
+    );
+}
+
+/// Numbers the paper quotes for Etkin's vehicle, and ours. The paper's atmosphere (the 1966
+/// inverse polynomial for USSA 1962) is not available; with USSA 1962 exact we get bound (55)
+/// 10.2 / 174 / 15 200 at 0 / 50 / 100 km (paper: 11, 190, 17 500), σ₁ ≈ −600 to −1200 (paper:
+/// "of the order of −600"), ω² = 2 at 97.4 km (paper ~100 km), resonance 150.1 km (paper ~146
+/// km). The bounds are 7–13 % below the quoted ones; the bounds asserted here are the measured
+/// discrepancies (docs/validation.md), so a change in the model that moves them fails.
+#[test]
+fn numbers_quoted_by_the_paper() {
+    let v = etkin();
+    for (h, paper, lo, hi) in [
+        (0.0, 11.0, 0.90, 0.95),
+        (50e3, 190.0, 0.90, 0.93),
+        (100e3, 17_500.0, 0.85, 0.88),
+    ] {
+        let b = orbit(&v, h).oscillatory_bound();
+        let ratio = b / paper;
+        println!(
+            "bound (55) at {} km: ours {b:.1}, paper {paper}, ratio {ratio:.3}",
+            h / 1e3
+        );
+        assert!((lo..hi).contains(&ratio), "{h}: {b} vs {paper}");
+    }
+    // Eq. 56: at sea level the bound is about √3 C_L0/C_D0 ("order of 10").
+    let b0 = orbit(&v, 0.0).oscillatory_bound();
+    let estimate = 3f64.sqrt() * v.cl0 / v.cd0;
+    assert!((6.5..=10.0).contains(&estimate) && b0 > estimate);
+    // K is small over a wide altitude range (fig. 10), s → 1 (fig. 2), ω² > 1 (fig. 3).
+    for h in [20e3, 50e3, 100e3, 150e3, 200e3] {
+        let o = orbit(&v, h);
+        assert!(o.k < 1e-2 && o.s < 1.0 && o.omega_sq > 1.0, "{h}");
+    }
+}
