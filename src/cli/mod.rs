@@ -22,6 +22,7 @@ mod init;
 mod linearize;
 mod man;
 mod modes;
+mod orbital;
 mod transfer;
 
 use completions::CompletionsArgs;
@@ -99,6 +100,27 @@ enum Command {
         phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --response step --amplitude -1deg --duration 60 --format csv\n      \
             step response by exact zero-order-hold discretization")]
     Transfer(TransferArgs),
+    /// Spherical-Earth long-period modes at one altitude (Markopoulos, Mease & Vinh): equilibrium, 5x5 Jacobian, height/phugoid/angle-of-attack modes, approximations.
+    #[command(after_help = "Examples:\n  \
+        phugoid orbital aircraft/etkin-vehicle.toml --altitude 50000 --xu -2 --xr 0\n      \
+            Etkin's vehicle with a turbojet (thrust proportional to density) at 50 km\n  \
+        phugoid orbital aircraft/etkin-vehicle.toml --altitude 146000 --engine rocket --format json\n      \
+            near the resonance altitude, everything as JSON (docs/output.md)")]
+    Orbital(orbital::OrbitalArgs),
+    /// Sweep of the orbital analysis in altitude (figs. 2-3, 5, 10-15), with the omega^2 = 2 and near-resonance altitudes.
+    #[command(name = "orbital-sweep", after_help = "Examples:\n  \
+        phugoid orbital-sweep aircraft/etkin-vehicle.toml --altitude 0..200000:1000 --engine turbojet\n      \
+            s, omega^2, K, lines A and B, roots of A, A_TT, A_RR and approximations (59)-(65)\n  \
+        phugoid orbital-sweep aircraft/etkin-vehicle.toml --altitude 80000..180000:500 --xu -2 --xr 1 --format csv\n      \
+            one row per altitude, unit-suffixed columns (docs/output.md)")]
+    OrbitalSweep(orbital::SweepArgs),
+    /// Map of the plane of engine possibilities (X_u, X_r) at one altitude (figs. 4, 6-9).
+    #[command(name = "engine-plane", after_help = "Examples:\n  \
+        phugoid engine-plane aircraft/etkin-vehicle.toml --altitude 50000 --xu -10..10:0.5 --xr -10..10:0.5\n      \
+            character map of the number of right-half-plane roots, lines A and B\n  \
+        phugoid engine-plane aircraft/etkin-vehicle.toml --altitude 50000 --xu -5..5:0.01 --xr -1..1:0.002 --format csv\n      \
+            root counts, types, times to double/half and phugoid period at every point")]
+    EnginePlane(orbital::PlaneArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -177,6 +199,9 @@ pub fn run() -> i32 {
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
         Command::Transfer(args) => transfer::run(&args),
+        Command::Orbital(args) => orbital::run_orbital(&args),
+        Command::OrbitalSweep(args) => orbital::run_sweep(&args),
+        Command::EnginePlane(args) => orbital::run_plane(&args),
         Command::Init(args) => init::run(&args),
         Command::Completions(args) => completions::run(&args),
         Command::Man(args) => man::run(&args),

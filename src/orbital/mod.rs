@@ -21,6 +21,7 @@
 pub mod file;
 pub mod linear;
 pub mod nonlinear;
+pub mod output;
 pub mod plane;
 pub mod sweep;
 

@@ -1,0 +1,225 @@
+//! `phugoid orbital`, `phugoid orbital-sweep`, `phugoid engine-plane`: the spherical-Earth
+//! long-period analysis of Markopoulos, Mease & Vinh on the `[orbital]` table of a file.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::Failure;
+use phugoid::atmosphere::AtmosphereModel;
+use phugoid::orbital::sweep::Steps;
+use phugoid::orbital::{OrbitalError, ThrustLaw, Vehicle, file, linear, output, plane, sweep};
+use phugoid::report::{self, Format};
+
+/// A named engine (the paper's two points of the plane of engine possibilities).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Engine {
+    /// Constant thrust: X_u = -2, X_r = 1.
+    Rocket,
+    /// Thrust proportional to density: X_u = -2, X_r = 0.
+    Turbojet,
+}
+
+/// Options shared by the three commands.
+#[derive(Args)]
+pub struct VehicleArgs {
+    /// Aircraft file with an [orbital] table, e.g. aircraft/etkin-vehicle.toml.
+    pub file: PathBuf,
+    /// Atmosphere model (default: the file's `atmosphere`, else ussa1976).
+    #[arg(long, value_enum)]
+    pub atmosphere: Option<AtmosphereModel>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// The thrust law options.
+#[derive(Args)]
+pub struct ThrustArgs {
+    /// X_u = (u0/T0) d(T - D)/du (eq. 25); with --xr, overrides the file's [orbital.thrust].
+    #[arg(long, allow_hyphen_values = true, requires = "xr")]
+    pub xu: Option<f64>,
+    /// X_r = (r0/(|sigma1| T0)) d(T - D)/dr (eq. 26).
+    #[arg(long, allow_hyphen_values = true, requires = "xu")]
+    pub xr: Option<f64>,
+    /// A named engine instead of --xu/--xr.
+    #[arg(long, value_enum, conflicts_with_all = ["xu", "xr"])]
+    pub engine: Option<Engine>,
+}
+
+#[derive(Args)]
+pub struct OrbitalArgs {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Altitude of the circular reference flight, m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub altitude: f64,
+    #[command(flatten)]
+    pub thrust: ThrustArgs,
+}
+
+#[derive(Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Altitudes FROM..TO:STEP in m, e.g. 0..200000:1000.
+    #[arg(long)]
+    pub altitude: String,
+    #[command(flatten)]
+    pub thrust: ThrustArgs,
+}
+
+#[derive(Args)]
+pub struct PlaneArgs {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Altitude, m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub altitude: f64,
+    /// X_u grid FROM..TO:STEP, e.g. -10..10:0.1.
+    #[arg(long, allow_hyphen_values = true)]
+    pub xu: String,
+    /// X_r grid FROM..TO:STEP.
+    #[arg(long, allow_hyphen_values = true)]
+    pub xr: String,
+}
+
+/// Input errors (bad ranges, altitudes outside the atmosphere) exit 2, the rest 1.
+fn failure(e: OrbitalError) -> Failure {
+    match e {
+        OrbitalError::Atmosphere(_) | OrbitalError::Range(_) => Failure::input(e),
+        _ => Failure::analysis(e),
+    }
+}
+
+fn load(args: &VehicleArgs) -> Result<Vehicle, Failure> {
+    let mut v = file::load(&args.file).map_err(Failure::input)?;
+    if let Some(m) = args.atmosphere {
+        v.atmosphere = m;
+    }
+    Ok(v)
+}
+
+fn thrust_law(args: &ThrustArgs, vehicle: &Vehicle) -> Result<ThrustLaw, Failure> {
+    let alpha = vehicle.thrust.map_or(0.0, |t| t.thrust_alpha);
+    match (args.xu, args.xr, args.engine, vehicle.thrust) {
+        (Some(x_u), Some(x_r), _, _) => Ok(ThrustLaw {
+            x_u,
+            x_r,
+            thrust_alpha: alpha,
+        }),
+        (_, _, Some(Engine::Rocket), _) => Ok(ThrustLaw {
+            thrust_alpha: alpha,
+            ..ThrustLaw::ROCKET
+        }),
+        (_, _, Some(Engine::Turbojet), _) => Ok(ThrustLaw {
+            thrust_alpha: alpha,
+            ..ThrustLaw::TURBOJET
+        }),
+        (_, _, None, Some(t)) => Ok(t),
+        _ => Err(Failure::input(
+            "no thrust law: give --xu and --xr, or --engine rocket|turbojet, or an \
+             [orbital.thrust] table in the file",
+        )),
+    }
+}
+
+#[derive(Serialize)]
+struct OrbitalJson<'a> {
+    vehicle: &'a Vehicle,
+    analysis: &'a linear::Analysis,
+}
+
+pub fn run_orbital(args: &OrbitalArgs) -> Result<String, Failure> {
+    let v = load(&args.vehicle)?;
+    let law = thrust_law(&args.thrust, &v)?;
+    let a = linear::analyze(&v, args.altitude, &law).map_err(failure)?;
+    match args.vehicle.format {
+        Format::Table => {
+            let heading = format!(
+                "{}; X_u = {}, X_r = {}",
+                output::heading(&v, &a.orbit),
+                law.x_u,
+                law.x_r
+            );
+            let tables = [
+                output::parameter_table(&a),
+                output::jacobian_table(&a),
+                output::modes_table(&a),
+                output::approximation_table(&a),
+            ];
+            let routh = format!(
+                "Routh: {} root(s) of (43) in the right half plane{}; discriminant D3 = {} ({})\n",
+                a.routh.right_half_plane,
+                if a.routh.on_axis {
+                    " (a root on the imaginary axis)"
+                } else {
+                    ""
+                },
+                report::format_number(a.discriminant.d3),
+                if a.discriminant.d3 > 0.0 {
+                    "one real root and a complex pair"
+                } else {
+                    "three real roots"
+                }
+            );
+            Ok(format!(
+                "{heading}\n\n{}\n{routh}",
+                report::render_tables(&tables)
+            ))
+        }
+        Format::Csv => report::render_csv(&output::modes_table(&a)).map_err(Failure::analysis),
+        Format::Json => report::render_json(&OrbitalJson {
+            vehicle: &v,
+            analysis: &a,
+        })
+        .map_err(Failure::analysis),
+    }
+}
+
+#[derive(Serialize)]
+struct SweepJson<'a> {
+    vehicle: &'a Vehicle,
+    sweep: &'a sweep::Sweep,
+}
+
+pub fn run_sweep(args: &SweepArgs) -> Result<String, Failure> {
+    let v = load(&args.vehicle)?;
+    let law = thrust_law(&args.thrust, &v)?;
+    let steps = Steps::parse(&args.altitude).map_err(failure)?;
+    let s = sweep::sweep(&v, &steps, &law).map_err(failure)?;
+    match args.vehicle.format {
+        Format::Table => Ok(format!(
+            "{} ({}); X_u = {}, X_r = {}\n\n{}\n{}",
+            v.name,
+            v.atmosphere.name(),
+            law.x_u,
+            law.x_r,
+            report::render_tables(&[output::sweep_summary_table(&s)]),
+            output::sweep_summary(&s)
+        )),
+        Format::Csv => report::render_csv(&output::sweep_table(&s)).map_err(Failure::analysis),
+        Format::Json => report::render_json(&SweepJson {
+            vehicle: &v,
+            sweep: &s,
+        })
+        .map_err(Failure::analysis),
+    }
+}
+
+pub fn run_plane(args: &PlaneArgs) -> Result<String, Failure> {
+    let v = load(&args.vehicle)?;
+    let xu = Steps::parse(&args.xu).map_err(failure)?;
+    let xr = Steps::parse(&args.xr).map_err(failure)?;
+    let p = plane::engine_plane(&v, args.altitude, &xu, &xr).map_err(failure)?;
+    match args.vehicle.format {
+        Format::Table => Ok(format!(
+            "{}\n\n{}",
+            output::heading(&v, &p.orbit),
+            output::engine_plane_map(&p)
+        )),
+        Format::Csv => Ok(output::engine_plane_csv(&p)),
+        Format::Json => report::render_json(&p).map_err(Failure::analysis),
+    }
+}
