@@ -199,6 +199,80 @@ pub fn load(path: &std::path::Path) -> Result<Aircraft, LoadError> {
     parse(&path.display().to_string(), &text)
 }
 
+/// Read an aircraft file with `KEY=VALUE` overrides applied (`--set`): each dotted key
+/// (`nonlinear.x_cg_cbar`, `mass.weight`, `nonlinear.engines.left.operating`) must exist in
+/// the file; VALUE is a TOML value (number, boolean, "string"), a bare word being a string.
+pub fn load_with_overrides(
+    path: &std::path::Path,
+    overrides: &[(String, String)],
+) -> Result<Aircraft, LoadError> {
+    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let name = path.display().to_string();
+    if overrides.is_empty() {
+        return parse(&name, &text);
+    }
+    // Validate the file as written first, so that its own errors point at its own lines.
+    parse(&name, &text)?;
+    let mut doc: toml::Table = toml::from_str(&text).map_err(|e| {
+        LoadError::Invalid(Box::new(Diagnostic::at(
+            &name,
+            &text,
+            e.span(),
+            e.to_string(),
+        )))
+    })?;
+    for (key, value) in overrides {
+        let bad = |message: String| {
+            LoadError::Invalid(Box::new(Diagnostic::at(
+                "--set",
+                &format!("{key}={value}"),
+                Some(0..key.len()),
+                message,
+            )))
+        };
+        let parts: Vec<&str> = key.split('.').collect();
+        let (last, parents) = parts
+            .split_last()
+            .ok_or_else(|| bad("empty key".to_string()))?;
+        let mut table = &mut doc;
+        for p in parents {
+            table = match table.get_mut(*p) {
+                Some(toml::Value::Table(t)) => t,
+                _ => {
+                    return Err(bad(format!(
+                        "`{key}`: the file has no table `{p}` on this path"
+                    )));
+                }
+            };
+        }
+        if !table.contains_key(*last) {
+            let keys: Vec<&str> = table.keys().map(String::as_str).collect();
+            let mut d = Diagnostic::at(
+                "--set",
+                &format!("{key}={value}"),
+                Some(0..key.len()),
+                format!("`{key}` is not in the file"),
+            );
+            if let Some(s) = did_you_mean(last, &keys) {
+                d = d.with_help(format!("did you mean `{s}`?"));
+            }
+            return Err(LoadError::Invalid(Box::new(d)));
+        }
+        let parsed: toml::Value = match toml::from_str::<toml::Table>(&format!("v = {value}")) {
+            Ok(mut t) => t.remove("v").unwrap_or(toml::Value::String(value.clone())),
+            Err(_) => toml::Value::String(value.clone()),
+        };
+        table.insert((*last).to_string(), parsed);
+    }
+    let edited = toml::to_string(&doc).map_err(|e| {
+        LoadError::Invalid(Box::new(Diagnostic::at(&name, &text, None, e.to_string())))
+    })?;
+    parse(&name, &edited)
+}
+
 /// Parse and validate aircraft-file text; `path` is used in messages only.
 pub fn parse(path: &str, text: &str) -> Result<Aircraft, LoadError> {
     let ctx = Context::new(path, text)?;

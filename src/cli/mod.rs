@@ -24,6 +24,7 @@ mod man;
 mod modes;
 mod orbital;
 mod transfer;
+mod trim;
 
 use completions::CompletionsArgs;
 use flying_qualities::FlyingQualitiesArgs;
@@ -32,6 +33,7 @@ use linearize::LinearizeArgs;
 use man::ManArgs;
 use modes::ModesArgs;
 use transfer::TransferArgs;
+use trim::TrimArgs;
 
 /// Exit code for an analysis that could not be carried out.
 const EXIT_ANALYSIS: i32 = 1;
@@ -100,6 +102,21 @@ enum Command {
         phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --response step --amplitude -1deg --duration 60 --format csv\n      \
             step response by exact zero-order-hold discretization")]
     Transfer(TransferArgs),
+    /// Trim a nonlinear model (level, climb, turn, pull-up, sideslip) and linearize it (Durham ch. 7-8).
+    #[command(after_help = "Examples:\n  \
+        phugoid trim aircraft/f16.toml --speed 502ft/s\n      \
+            Stevens & Lewis nominal trim (Table 3.6-3): throttle, elevator, alpha, residuals\n  \
+        phugoid trim aircraft/f16.toml --speed 130ft/s,200ft/s,300ft/s,500ft/s,800ft/s --format csv\n      \
+            a sweep (Table 3.6-2), one row per condition, continuation between them\n  \
+        phugoid trim aircraft/f16.toml --speed 502ft/s --altitude 10000ft --bank 60deg\n      \
+            steady balanced turn at 60 deg bank (or --turn-rate 10deg/s, --load-factor 2)\n  \
+        phugoid trim aircraft/f16.toml --speed 400ft/s --pull-up --load-factor 3\n      \
+            instantaneous steady pull-up\n  \
+        phugoid trim aircraft/twin-engine.toml --beta 10deg --gamma 0deg\n      \
+            steady-heading sideslip (Durham ch. 7 problem 3)\n  \
+        phugoid trim aircraft/f16.toml --speed 502ft/s --set nonlinear.x_cg_cbar=0.30 --linearize\n      \
+            c.g. moved forward for this run; linear model at the trim")]
+    Trim(TrimArgs),
     /// Spherical-Earth long-period modes at one altitude (Markopoulos, Mease & Vinh): equilibrium, 5x5 Jacobian, height/phugoid/angle-of-attack modes, approximations.
     #[command(after_help = "Examples:\n  \
         phugoid orbital aircraft/etkin-vehicle.toml --altitude 50000 --xu -2 --xr 0\n      \
@@ -202,6 +219,7 @@ pub fn run() -> i32 {
         Command::Orbital(args) => orbital::run_orbital(&args),
         Command::OrbitalSweep(args) => orbital::run_sweep(&args),
         Command::EnginePlane(args) => orbital::run_plane(&args),
+        Command::Trim(args) => trim::run(&args),
         Command::Init(args) => init::run(&args),
         Command::Completions(args) => completions::run(&args),
         Command::Man(args) => man::run(&args),

@@ -11,7 +11,6 @@
 //! one-sided slopes.
 
 use nalgebra::DMatrix;
-use serde::Serialize;
 
 use crate::dynamics::{self, ControlKind, DynamicsError, NonlinearModel};
 use crate::linear::{LinearModels, Signal, SignalKind, StateSpace};

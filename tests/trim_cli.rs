@@ -1,0 +1,205 @@
+//! `phugoid trim` from the command line: flags with units, formats, sweeps, `--set`,
+//! failures with residuals (exit 1), usage errors (exit 2).
+
+mod common;
+
+use assert_cmd::Command;
+use common::repo_path;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::cargo_bin("phugoid")
+        .unwrap()
+        .args(args)
+        .current_dir(repo_path(""))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn csv_column(out: &str, name: &str) -> Vec<String> {
+    let mut lines = out.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let k = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("{name}"));
+    lines
+        .map(|l| l.split(',').nth(k).unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn f16_nominal_trim_in_every_format() {
+    let (code, out, err) = run(&["trim", "aircraft/f16.toml", "--speed", "502ft/s"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("throttle") && out.contains("0.1386") && out.contains("-0.7586"));
+    assert!(out.contains("Residuals"));
+    let (code, csv, _) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "502",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    let thtl: f64 = csv_column(&csv, "throttle")[0].parse().unwrap();
+    assert!((thtl - 0.13856).abs() < 5e-6, "{thtl}");
+    let (code, json, _) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let el = v["trims"][0]["quantities"]["elevator_deg"]
+        .as_f64()
+        .unwrap();
+    assert!((el + 0.75864).abs() < 5e-6, "{el}");
+}
+
+#[test]
+fn sweep_is_one_row_per_condition() {
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "130ft/s,300ft/s,800ft/s",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let alpha = csv_column(&csv, "alpha_deg");
+    assert_eq!(alpha.len(), 3);
+    let a: Vec<f64> = alpha.iter().map(|s| s.parse().unwrap()).collect();
+    // Table 3.6-2 (exactly converged): 45.597, 8.497, -0.0440 deg.
+    assert!(
+        (a[0] - 45.597).abs() < 5e-4 && (a[1] - 8.497).abs() < 5e-4 && (a[2] + 0.044).abs() < 5e-5
+    );
+}
+
+#[test]
+fn set_overrides_the_cg_and_misspelled_keys_are_caught() {
+    let (code, csv, _) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--set",
+        "nonlinear.x_cg_cbar=0.30",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    let el: f64 = csv_column(&csv, "elevator_deg")[0].parse().unwrap();
+    // A forward c.g. needs more nose-up (negative) elevator than the nominal −0.7586°.
+    assert!(el < -1.0, "{el}");
+    let (code, _, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--set",
+        "nonlinear.x_gc_cbar=0.3",
+        "--speed",
+        "502",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("did you mean `x_cg_cbar`"), "{err}");
+}
+
+#[test]
+fn impossible_trim_fails_with_residuals_and_exit_1() {
+    let (code, out, err) = run(&["trim", "aircraft/f16.toml", "--speed", "90ft/s"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(out.is_empty());
+    assert!(
+        err.contains("trim failed") && err.contains("residuals") && err.contains("q_dot"),
+        "{err}"
+    );
+    assert!(err.contains("saturated: elevator"), "{err}");
+}
+
+#[test]
+fn free_and_fixed_variables_and_counts() {
+    // Durham ch. 7 problem 3(a) from the command line: θ = 0 given, γ free.
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/twin-engine.toml",
+        "--beta",
+        "10deg",
+        "--fix",
+        "theta=0",
+        "--free",
+        "gamma",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let phi: f64 = csv_column(&csv, "phi_deg")[0].parse().unwrap();
+    assert!((phi - 8.7886).abs() < 1e-3, "{phi}");
+    // Fixing θ without freeing γ leaves too few free variables.
+    let (code, _, err) = run(&[
+        "trim",
+        "aircraft/twin-engine.toml",
+        "--beta",
+        "10deg",
+        "--fix",
+        "theta=0",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("too few free variables"), "{err}");
+    let (code, _, err) = run(&["trim", "aircraft/f16.toml", "--speed", "502parsecs"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("unknown unit"), "{err}");
+}
+
+#[test]
+fn turn_pull_up_and_linearize() {
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--altitude",
+        "10000ft",
+        "--bank",
+        "60deg",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let n: f64 = csv_column(&csv, "load_factor")[0].parse().unwrap();
+    // Level balanced turn at 60°: n ≈ sec 60° = 2 (less the thrust's share of the lift).
+    assert!((n - 2.0).abs() < 0.05, "{n}");
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "400ft/s",
+        "--pull-up",
+        "--load-factor",
+        "3",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let q: f64 = csv_column(&csv, "q_deg_s")[0].parse().unwrap();
+    // Wings-level pull-up: q ≈ g (n − 1)/V = 32.17 · 2/400 rad/s = 9.2 deg/s (+ thrust share).
+    assert!((q - 9.2).abs() < 1.0, "{q}");
+    let (code, out, err) = run(&[
+        "trim",
+        "aircraft/a4-skyhawk.toml",
+        "--linearize",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("model,matrix,row"), "{out}");
+    assert!(out.contains("longitudinal,A,u,ft/s,alpha,rad"));
+}
