@@ -11,6 +11,7 @@ use plotters::style::RGBColor;
 use thiserror::Error;
 
 pub mod modes;
+pub mod orbital;
 pub mod quality;
 pub mod transfer;
 
