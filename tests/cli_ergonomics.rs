@@ -134,17 +134,40 @@ fn man_pages_are_generated() {
     }
 }
 
-#[test]
-fn every_subcommand_help_has_a_worked_example() {
+/// The subcommands `phugoid --help` lists (every one, as they are added).
+fn listed_subcommands() -> Vec<String> {
     let out = phugoid().arg("--help").assert().success();
     let top = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let commands = top
+        .split("Commands:")
+        .nth(1)
+        .and_then(|rest| rest.split("Options:").next())
+        .unwrap_or("");
+    commands
+        .lines()
+        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
+        .filter_map(|l| l.split_whitespace().next())
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn every_subcommand_help_has_a_worked_example() {
+    let listed = listed_subcommands();
     for sub in SUBCOMMANDS {
-        assert!(top.contains(sub), "phugoid --help does not list {sub}");
-    }
-    for sub in SUBCOMMANDS.iter().filter(|s| **s != "help") {
-        phugoid().args([sub, "--help"]).assert().success().stdout(
-            predicate::str::contains("Examples:")
-                .and(predicate::str::contains(format!("phugoid {sub}"))),
+        assert!(
+            listed.iter().any(|l| l == sub),
+            "phugoid --help does not list {sub}"
         );
+    }
+    for sub in listed.iter().filter(|s| *s != "help") {
+        phugoid()
+            .args([sub.as_str(), "--help"])
+            .assert()
+            .success()
+            .stdout(
+                predicate::str::contains("Examples:")
+                    .and(predicate::str::contains(format!("phugoid {sub}"))),
+            );
     }
 }

@@ -86,3 +86,47 @@ fn engine_plane_maps_have_counts_types_and_lines() {
         "{rects}"
     );
 }
+
+#[test]
+fn cli_writes_the_orbital_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/aircraft/etkin-vehicle.toml");
+    let sweep_svg = dir.path().join("sweep.svg");
+    assert_cmd::Command::cargo_bin("phugoid")
+        .unwrap()
+        .args([
+            "orbital-sweep",
+            file,
+            "--altitude",
+            "0..200000:5000",
+            "--engine",
+            "turbojet",
+        ])
+        .arg("--plot")
+        .arg(&sweep_svg)
+        .assert()
+        .success();
+    has(
+        &texts(&std::fs::read_to_string(&sweep_svg).unwrap()),
+        "near resonance at",
+    );
+    let plane_svg = dir.path().join("plane.svg");
+    assert_cmd::Command::cargo_bin("phugoid")
+        .unwrap()
+        .args([
+            "engine-plane",
+            file,
+            "--altitude",
+            "50000",
+            "--xu",
+            "-10..10:0.5",
+        ])
+        .args(["--xr", "-10..10:0.5", "--plot"])
+        .arg(&plane_svg)
+        .assert()
+        .success();
+    has(
+        &texts(&std::fs::read_to_string(&plane_svg).unwrap()),
+        "h = 50 km: right-half-plane roots",
+    );
+}

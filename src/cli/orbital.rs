@@ -68,6 +68,10 @@ pub struct SweepArgs {
     pub altitude: String,
     #[command(flatten)]
     pub thrust: ThrustArgs,
+    /// Write an SVG figure of the sweep: the 5x5 frequencies and each mode's real part
+    /// against altitude, beside approximations (59), (60), (62).
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -83,6 +87,10 @@ pub struct PlaneArgs {
     /// X_r grid FROM..TO:STEP.
     #[arg(long, allow_hyphen_values = true)]
     pub xr: String,
+    /// Write an SVG figure: maps of the number of right-half-plane roots and of the root
+    /// types, with lines A and B.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// Input errors (bad ranges, altitudes outside the atmosphere) exit 2, the rest 1.
@@ -189,6 +197,11 @@ pub fn run_sweep(args: &SweepArgs) -> Result<String, Failure> {
     let law = thrust_law(&args.thrust, &v)?;
     let steps = Steps::parse(&args.altitude).map_err(failure)?;
     let s = sweep::sweep(&v, &steps, &law).map_err(failure)?;
+    if let Some(path) = &args.plot {
+        let svg = phugoid::plot::orbital::sweep_figure(&v.name, &s).map_err(Failure::analysis)?;
+        std::fs::write(path, svg)
+            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+    }
     match args.vehicle.format {
         Format::Table => Ok(format!(
             "{} ({}); X_u = {}, X_r = {}\n\n{}\n{}",
@@ -213,6 +226,12 @@ pub fn run_plane(args: &PlaneArgs) -> Result<String, Failure> {
     let xu = Steps::parse(&args.xu).map_err(failure)?;
     let xr = Steps::parse(&args.xr).map_err(failure)?;
     let p = plane::engine_plane(&v, args.altitude, &xu, &xr).map_err(failure)?;
+    if let Some(path) = &args.plot {
+        let svg =
+            phugoid::plot::orbital::engine_plane_figure(&v.name, &p).map_err(Failure::analysis)?;
+        std::fs::write(path, svg)
+            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+    }
     match args.vehicle.format {
         Format::Table => Ok(format!(
             "{}\n\n{}",
