@@ -257,6 +257,21 @@ impl NonlinearModel {
         Ok(eval)
     }
 
+    /// ẋ = f(x, u) with α̇ = 0 in the aerodynamics. At a steady state (u̇ = ẇ = 0, so α̇ = 0
+    /// by eq. 7.9a) this equals [`NonlinearModel::evaluate`], and its residuals vanish
+    /// exactly when those of the implicit equations do; trim uses it to skip the α̇
+    /// iteration.
+    pub fn evaluate_steady(&self, x: &[f64], u: &[f64]) -> Result<Evaluation, DynamicsError> {
+        let n = self.n_states();
+        if x.len() != n || u.len() != self.controls.len() {
+            return self.evaluate(x, u);
+        }
+        if x.iter().chain(u).any(|v| !v.is_finite()) {
+            return Err(DynamicsError::NotFinite);
+        }
+        self.evaluate_with_alpha_dot(x, u, 0.0)
+    }
+
     fn evaluate_with_alpha_dot(
         &self,
         x: &[f64],

@@ -298,7 +298,7 @@ impl Problem<'_> {
     fn residuals(&self, z: &[f64]) -> Result<(Vec<f64>, Evaluation), DynamicsError> {
         let vals = self.values_with(z);
         let (x, u) = self.state(&vals);
-        let e = self.model.evaluate(&x, &u)?;
+        let e = self.model.evaluate_steady(&x, &u)?;
         let g = self.model.body.gravity_m_s2;
         let mut r = vec![
             e.xdot[0] / g,
@@ -753,8 +753,10 @@ fn finish(
 ) -> Result<Trim, TrimError> {
     let vals = p.values_with(z);
     let (x, u) = p.state(&vals);
-    let (r, e) = p.residuals(z)?;
+    let (r, _) = p.residuals(z)?;
     let residuals = unscale(p, &r, labels);
+    // The full (implicit-α̇) evaluation; at the steady state it equals the residuals' one.
+    let e = p.model.evaluate(&x, &u)?;
     let m = p.model;
     let weight = m.body.mass_kg * m.body.gravity_m_s2;
     let v = |var| p.value(&vals, var);
