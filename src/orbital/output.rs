@@ -159,7 +159,8 @@ pub fn approximation_table(a: &Analysis) -> DataTable {
         pick(&a.modes.full, ModeName::Phugoid),
     );
     let mut t = DataTable::new("approximations (59)-(65)", &APPROXIMATION_COLUMNS);
-    let rows: [(&str, &str, f64, Option<f64>, Option<f64>); 7] = [
+    type Row<'a> = (&'a str, &'a str, f64, Option<f64>, Option<f64>);
+    let rows: [Row; 7] = [
         (
             "height root, tau",
             "59",
