@@ -36,7 +36,7 @@ impl Resolvent {
 pub fn resolvent(a: &DMatrix<f64>) -> Resolvent {
     let n = a.nrows();
     let id = DMatrix::<f64>::identity(n, n);
-    let mut c = Vec::with_capacity(n);
+    let mut c: Vec<DMatrix<f64>> = Vec::with_capacity(n);
     let mut d = vec![1.0];
     let mut ck = id.clone();
     let mut last = DMatrix::zeros(n, n);
@@ -56,6 +56,15 @@ pub fn resolvent(a: &DMatrix<f64>) -> Resolvent {
     } else {
         0.0
     };
+    // Entries of C_k within rounding of the largest entry of C_k are structural zeros
+    // (e.g. the constant of c21 = −23.0 s² − 2.64 s in Durham §10.2.2 comes out as 6e-14).
+    for ck in c.iter_mut() {
+        let big = ck.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let tol = 1e3 * f64::EPSILON * (n as f64) * big;
+        ck.iter_mut()
+            .filter(|x| x.abs() <= tol)
+            .for_each(|x| *x = 0.0);
+    }
     Resolvent { c, d, residual }
 }
 

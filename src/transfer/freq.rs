@@ -35,10 +35,12 @@ pub struct FrequencyResponse {
 
 /// `points` frequencies spaced logarithmically from `min` to `max` inclusive.
 pub fn log_grid(min: f64, max: f64, points: usize) -> Result<Vec<f64>, TransferError> {
-    if !(min.is_finite() && max.is_finite() && min > 0.0 && max > min)
-        || points < 2
-        || points > MAX_POINTS
-    {
+    let ok = min.is_finite()
+        && max.is_finite()
+        && min > 0.0
+        && max > min
+        && (2..=MAX_POINTS).contains(&points);
+    if !ok {
         return Err(TransferError::Invalid(format!(
             "frequency grid: need 0 < min < max (finite) and 2 to {MAX_POINTS} points, got \
              min {min}, max {max}, {points} points"

@@ -62,15 +62,17 @@ pub fn siso_zeros(
     let mut gain = 1.0;
     let mut d = d;
     let mut m = n;
-    // The first "d" is the feedthrough as given: zero only if exactly zero or negligible
-    // against c b-scale rounding is not an issue, since it was never computed.
+    // The first "d" is the feedthrough as given, never computed: it is zero only if it is
+    // exactly zero. Later ones are c·(direction of the previous b), whose rounding error is
+    // about ε ‖c‖ (1 + ‖A‖/β_prev).
     let mut first = true;
+    let mut beta_prev = f64::INFINITY;
     loop {
         let beta = norm(&b[..m]);
         let d_tol = if first {
             0.0
         } else {
-            10.0 * (n as f64) * eps * norm_c * (1.0 + norm_a / beta.max(f64::MIN_POSITIVE))
+            10.0 * (n as f64) * eps * norm_c * (1.0 + norm_a / beta_prev)
         };
         if d.abs() > d_tol {
             gain *= d;
@@ -102,6 +104,7 @@ pub fn siso_zeros(
             });
         }
         first = false;
+        beta_prev = beta;
         // Householder v with H = I − 2vvᵀ/vᵀv mapping b to σ e_m, σ = −sign(b_m) β.
         let sigma = if b[m - 1] >= 0.0 { -beta } else { beta };
         let mut v: Vec<f64> = b[..m].to_vec();
