@@ -903,7 +903,7 @@ fn model_ranges_and_errors() {
         (AtmosphereModel::Ussa1962Refit, 200_000.0),
     ] {
         assert!(evaluate(model, top).is_ok());
-        let err = evaluate(model, top + 1.0).err().expect("out of range");
+        let err = evaluate(model, top + 1.0).expect_err("out of range");
         assert!(err.to_string().contains("outside the"), "{err}");
         assert_eq!(evaluate(model, f64::NAN), Err(ModelError::NotFinite));
         assert_eq!(AtmosphereModel::from_name(model.name()), Some(model));
