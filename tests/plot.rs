@@ -158,13 +158,17 @@ fn flying_qualities_charts_have_levels_and_the_point() {
     has(&t, "Level 1: CAP 0.28 – 3.6, ω_sp ≥ 1");
     has(&t, "Level 2: CAP 0.16 – 10, ω_sp ≥ 0.6");
     has(&t, "Level 3: CAP ≥ 0.16");
-    has(&t, "A-4: n/α = ");
+    has(&t, "A-4: n/α = 11.15, ω_sp = 3.274 rad/s, CAP = 0.9611");
     has(&t, "n/α (g/rad)");
     has(&t, "short-period frequency ω_sp (rad/s)");
     has(&t, "Dutch roll, Class IV Category A");
     // Class IV GA: ζ_d > 0.4 row; the ω²|φ/β| increment applies to the A-4 (21.7 > 20).
     has(&t, "Level 1: ζ_d > 0.4");
-    has(&t, "A-4: ζ_d = 0.09139");
+    has(
+        &t,
+        "A-4: ζ_d = 0.09139, ω_nd = 3.716 rad/s, ω²|φ/β| = 21.71",
+    );
+    has(&t, "Level 1: ζ_d > 0.4, ζ_d ω_nd > 0.02397, ω_nd > 1");
     has(&t, "Dutch roll damping ratio ζ_d");
     has(&t, "Dutch roll frequency ω_nd (rad/s)");
     // Three filled regions on each chart.

@@ -53,6 +53,7 @@ fn altitude_sweep_has_each_mode_and_its_approximation() {
     has(&t, "eq. 60");
     has(&t, "altitude h (km)");
     has(&t, "frequency (rad per unit τ)");
+    has(&t, "ω² = 2 at 97.38 km");
     assert_eq!(svg, sweep_figure("Etkin vehicle", &s).unwrap());
 }
 
