@@ -12,6 +12,10 @@ fn every_bundled_aircraft_loads_and_cites_its_source() {
         if path.extension().is_none_or(|e| e != "toml") {
             continue; // e.g. aircraft/f16/, the F-16's CSV tables
         }
+        let text = std::fs::read_to_string(&path).unwrap();
+        if text.contains("[orbital]") && !text.contains("[derivatives]") {
+            continue; // an orbital vehicle for `phugoid orbital`, tested in tests/orbital.rs
+        }
         let ac = aircraft::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
             ac.source

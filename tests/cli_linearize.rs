@@ -153,6 +153,10 @@ fn every_bundled_aircraft_linearizes() {
         if path.extension().is_none_or(|e| e != "toml") {
             continue; // e.g. aircraft/f16/, the F-16's CSV tables
         }
+        let text = std::fs::read_to_string(&path).unwrap();
+        if text.contains("[orbital]") && !text.contains("[derivatives]") {
+            continue; // an orbital vehicle for `phugoid orbital`, tested in tests/orbital.rs
+        }
         let p = path.to_string_lossy().into_owned();
         if p.ends_with("f16.toml") {
             // A nonlinear model only: linearize says how to get a linear model (trim first).

@@ -526,7 +526,7 @@ impl Context<'_> {
                     let mut t = need_table("table", &e.table)?;
                     let f = units.to_si(Dimension::Force);
                     t.table.values.iter_mut().for_each(|v| *v *= f);
-                    ThrustModel::Table { table: t }
+                    ThrustModel::Table { table: Box::new(t) }
                 }
                 "stevens-lewis" => {
                     let f = units.to_si(Dimension::Force);
@@ -536,9 +536,9 @@ impl Context<'_> {
                         Ok(t)
                     };
                     ThrustModel::StevensLewis {
-                        idle: conv("idle", &e.idle)?,
-                        mil: conv("mil", &e.mil)?,
-                        max: conv("max", &e.max)?,
+                        idle: Box::new(conv("idle", &e.idle)?),
+                        mil: Box::new(conv("mil", &e.mil)?),
+                        max: Box::new(conv("max", &e.max)?),
                     }
                 }
                 other => {

@@ -343,27 +343,22 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
     let out = match args.format {
         Format::Table => {
             let mut out = String::new();
-            for r in &results {
-                match r {
-                    Ok(t) => {
-                        out.push_str(&format!("{}\n\n", aircraft.name));
-                        let mut tables = vec![
-                            trim::report::trim_table(t, model, units),
-                            trim::report::residual_table(t),
-                        ];
-                        if args.linearize {
-                            for ss in linear_models(t)? {
-                                tables.extend(report::state_space_tables(
-                                    &ss,
-                                    "at trim, body axes (numerical linearization)",
-                                ));
-                            }
-                        }
-                        out.push_str(&report::render_tables(&tables));
-                        out.push('\n');
+            for t in results.iter().flatten() {
+                out.push_str(&format!("{}\n\n", aircraft.name));
+                let mut tables = vec![
+                    trim::report::trim_table(t, model, units),
+                    trim::report::residual_table(t),
+                ];
+                if args.linearize {
+                    for ss in linear_models(t)? {
+                        tables.extend(report::state_space_tables(
+                            &ss,
+                            "at trim, body axes (numerical linearization)",
+                        ));
                     }
-                    Err(_) => {}
                 }
+                out.push_str(&report::render_tables(&tables));
+                out.push('\n');
             }
             out
         }

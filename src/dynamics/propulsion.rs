@@ -22,13 +22,13 @@ pub enum ThrustModel {
         reference_speed_m_s: f64,
     },
     /// Thrust (N) from a table whose inputs may include the throttle.
-    Table { table: BoundTable },
+    Table { table: Box<BoundTable> },
     /// Stevens & Lewis F-16 engine: power level `pow` (percent) lags the commanded power
     /// `cpow = tgear(δ_T)`; thrust interpolated between idle, military and maximum tables.
     StevensLewis {
-        idle: BoundTable,
-        mil: BoundTable,
-        max: BoundTable,
+        idle: Box<BoundTable>,
+        mil: Box<BoundTable>,
+        max: Box<BoundTable>,
     },
     /// Durham's thrust coefficient about a reference: T = q̄S [C_T,Ref + C_T_V (V − V_Ref)/V_Ref]
     /// + T_δT (δ_T − δ_T,Ref) (app. B.1, B.3).

@@ -45,6 +45,9 @@ pub enum Variable {
     Control(usize),
 }
 
+/// A trim variable with its value (fixed) or starting guess (free) and whether it is free.
+pub type TrimVariable = (Variable, f64, bool);
+
 /// The maneuver family, deciding the default choice of free variables.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -338,11 +341,9 @@ impl TrimSpec {
                 || self.load_factor.is_some())
     }
 
-    /// The variables with their values (fixed) or starting guesses (free), and which are free.
-    pub fn variables(
-        &self,
-        model: &NonlinearModel,
-    ) -> Result<(Vec<(Variable, f64, bool)>, f64), TrimError> {
+    /// The variables with their values (fixed) or starting guesses (free), whether each is
+    /// free, and the airspeed (m/s).
+    pub fn variables(&self, model: &NonlinearModel) -> Result<(Vec<TrimVariable>, f64), TrimError> {
         let air = model
             .atmosphere
             .air(self.altitude_m)
@@ -358,7 +359,7 @@ impl TrimSpec {
             )));
         }
         let g = model.body.gravity_m_s2;
-        let mut vars: Vec<(Variable, f64, bool)> = Vec::new();
+        let mut vars: Vec<TrimVariable> = Vec::new();
         vars.push((Variable::Airspeed, vt, false));
         vars.push((Variable::Alpha, 0.05, true));
         let gamma0 = self.gamma_rad.unwrap_or(0.0);
@@ -680,8 +681,8 @@ fn unscale(p: &Problem, r: &[f64], labels: &[(String, &'static str)]) -> Vec<Res
 /// Returns the final iterate, iterations and whether it converged.
 fn solve(p: &Problem, mut z: Vec<f64>) -> Result<(Vec<f64>, usize, bool), DynamicsError> {
     let n = z.len();
-    for k in 0..n {
-        z[k] = z[k].clamp(p.lower[k], p.upper[k]);
+    for (k, zk) in z.iter_mut().enumerate() {
+        *zk = zk.clamp(p.lower[k], p.upper[k]);
     }
     let (mut r, _) = p.residuals(&z)?;
     let mut rn = norm(&r);
