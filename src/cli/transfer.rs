@@ -235,7 +235,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
     }
     if let Some(k) = outputs_seen.iter().position(|s| !s) {
         return Err(match last_output_error {
-            Some(e) => Failure::input(format!("output {:?}: {e}", args.output[k])),
+            Some(e) => Failure::input(e),
             None => Failure::input(format!("no model has an output named {:?}", args.output[k])),
         });
     }

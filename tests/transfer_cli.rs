@@ -1,0 +1,348 @@
+//! `phugoid transfer` end to end: exit codes, CSV column names and JSON shapes
+//! (docs/output.md), and the book's numbers through the command line.
+
+mod common;
+
+use assert_cmd::Command;
+use common::{assert_printed, repo_path};
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::cargo_bin("phugoid")
+        .unwrap()
+        .current_dir(repo_path(""))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (header, rows)
+}
+
+const BOOK: &str = "tests/data/transfer/a4-book-elevator-lift.toml";
+
+#[test]
+fn table_lists_all_eight_longitudinal_transfer_functions() {
+    let (code, out, err) = run(&["transfer", BOOK, "--model-name", "longitudinal"]);
+    assert_eq!(code, 0, "{err}");
+    for pair in [
+        "u/throttle",
+        "u/elevator",
+        "alpha/throttle",
+        "alpha/elevator",
+        "q/throttle",
+        "q/elevator",
+        "theta/throttle",
+        "theta/elevator",
+    ] {
+        assert!(out.contains(pair), "{pair} missing:\n{out}");
+    }
+    // Eq. 10.3's u/δT = 20.5 s (s + 1.17 ± j3.06) and the cancellation naming the mode.
+    assert!(out.contains("20.50 s (s + 1.168 ± j3.059)"), "{out}");
+    assert!(
+        out.contains("short period (1)") && out.contains("cancels"),
+        "{out}"
+    );
+    let (code, out, _) = run(&[
+        "transfer",
+        BOOK,
+        "--model-name",
+        "longitudinal",
+        "--quadratic",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("(s^2 + 2.337 s + 10.72)"), "{out}");
+}
+
+#[test]
+fn csv_has_one_row_per_coefficient_and_root() {
+    let (code, out, err) = run(&[
+        "transfer", BOOK, "--input", "elevator", "--output", "theta", "--format", "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (header, rows) = csv_rows(&out);
+    assert_eq!(
+        header,
+        [
+            "model",
+            "input",
+            "input_unit",
+            "output",
+            "output_unit",
+            "time_unit",
+            "item",
+            "index",
+            "re",
+            "im"
+        ]
+    );
+    let get = |item: &str, index: &str| -> f64 {
+        rows.iter()
+            .find(|r| r[6] == item && r[7] == index)
+            .unwrap_or_else(|| panic!("{item} {index}"))[8]
+            .parse()
+            .unwrap()
+    };
+    // θ/δe = −12.8 s² − 11.5 s − 0.162 (eq. 10.3), d(s) constant 0.0993.
+    assert_printed("theta/de s^2", get("numerator", "2"), "-12.8", 0.0);
+    assert_printed("theta/de s^1", get("numerator", "1"), "-11.5", 0.0);
+    assert_printed("theta/de s^0", get("numerator", "0"), "-0.162", 0.0);
+    assert_printed("d(0)", get("denominator", "0"), "0.0993", 0.0);
+    assert!(rows.iter().filter(|r| r[6] == "zero").count() == 2);
+    assert!(rows.iter().filter(|r| r[6] == "pole").count() == 4);
+}
+
+#[test]
+fn steady_states_of_10_1_5() {
+    let (code, out, err) = run(&[
+        "transfer",
+        BOOK,
+        "--input",
+        "throttle",
+        "--steady-state",
+        "0.1",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (header, rows) = csv_rows(&out);
+    assert_eq!(header[6], "value");
+    let theta: f64 = rows.iter().find(|r| r[4] == "theta").unwrap()[6]
+        .parse()
+        .unwrap();
+    assert!((theta - 0.1 * 11200.0 / 17578.0).abs() < 1e-9);
+    let (code, out, err) = run(&[
+        "transfer",
+        BOOK,
+        "--input",
+        "elevator",
+        "--steady-state",
+        "-1deg",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let ss = &v["models"][0]["steady_states"][0];
+    assert!((ss["step"].as_f64().unwrap() + 1f64.to_radians()).abs() < 1e-15);
+    let alpha = ss["values"][1]["value"].as_f64().unwrap();
+    assert!((alpha - 0.5 / 0.38 * 1f64.to_radians()).abs() < 1e-12);
+}
+
+#[test]
+fn lateral_steady_state_warns_10_2_5() {
+    let (code, _, err) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "aileron",
+        "--steady-state",
+        "1deg",
+    ]);
+    assert_eq!(code, 0);
+    assert!(err.contains("warning:") && err.contains("10.2.5"), "{err}");
+}
+
+#[test]
+fn bode_margins_and_response_csv_columns() {
+    let (code, out, err) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "elevator",
+        "--output",
+        "theta",
+        "--bode",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (header, rows) = csv_rows(&out);
+    assert_eq!(
+        header,
+        [
+            "model",
+            "input",
+            "output",
+            "freq_rad_s",
+            "mag_db",
+            "phase_deg"
+        ]
+    );
+    assert_eq!(rows.len(), 200);
+    let (code, out, _) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "elevator",
+        "--output",
+        "theta",
+        "--margins",
+        "--loop-gain",
+        "-1",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with(
+        "model,input,output,loop_gain,gain_margin_db,phase_crossover_rad_s,phase_margin_deg,gain_crossover_rad_s\n"
+    ));
+    let (code, out, err) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "elevator",
+        "--output",
+        "theta,nz,gamma",
+        "--response",
+        "step",
+        "--amplitude",
+        "-1deg",
+        "--duration",
+        "1",
+        "--dt",
+        "0.5",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (header, rows) = csv_rows(&out);
+    assert_eq!(
+        header,
+        ["t_s", "elevator_rad", "theta_rad", "nz", "gamma_rad"]
+    );
+    assert_eq!(rows.len(), 3);
+}
+
+#[test]
+fn response_from_a_csv_of_inputs_with_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("doublet.csv");
+    std::fs::write(&path, "t,elevator\n0,0.05\n0.5,0.05\n1.0,-0.05\n1.5,0\n").unwrap();
+    let (code, out, err) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "elevator",
+        "--output",
+        "q",
+        "--response",
+        path.to_str().unwrap(),
+        "--limit",
+        "elevator=-0.02:0.02",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("limits"), "{err}");
+    let (_, rows) = csv_rows(&out);
+    assert_eq!(rows[0][1], "0.02");
+    assert_eq!(rows[2][1], "-0.02");
+}
+
+#[test]
+fn m2f2_ari_through_the_cli() {
+    let (code, out, err) = run(&[
+        "transfer",
+        "aircraft/m2-f2.toml",
+        "--combine",
+        "ari=aileron-0.423*rudder",
+        "--input",
+        "ari",
+        "--output",
+        "p",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("9.193 s^3 + 10.17 s^2 + 80.51 s"), "{out}");
+}
+
+#[test]
+fn resolvent_table_and_faddeev_method() {
+    let (code, out, err) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--model-name",
+        "lateral",
+        "--resolvent",
+        "--method",
+        "faddeev",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("Faddeev-LeVerrier"));
+    assert!(
+        out.contains("c21 (p, beta)") && out.contains("-22.97 s^2 - 2.639 s"),
+        "{out}"
+    );
+}
+
+#[test]
+fn usage_and_input_errors_exit_2() {
+    for args in [
+        vec!["transfer", "aircraft/m2-f2.toml", "--input", "bogus"],
+        vec!["transfer", "aircraft/m2-f2.toml", "--output", "nz"],
+        vec![
+            "transfer",
+            "aircraft/m2-f2.toml",
+            "--combine",
+            "x=nothing*aileron",
+        ],
+        vec!["transfer", "aircraft/a4-skyhawk.toml", "--response", "step"],
+        vec![
+            "transfer",
+            "aircraft/a4-skyhawk.toml",
+            "--bode",
+            "--margins",
+            "--format",
+            "csv",
+        ],
+        vec![
+            "transfer",
+            "aircraft/a4-skyhawk.toml",
+            "--input",
+            "elevator",
+            "--steady-state",
+            "abc",
+        ],
+        vec![
+            "transfer",
+            "aircraft/a4-skyhawk.toml",
+            "--freq-min",
+            "10",
+            "--freq-max",
+            "1",
+            "--bode",
+        ],
+        vec!["transfer", "no-such-file.toml"],
+    ] {
+        let (code, _, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.starts_with("error:"), "{args:?}: {err}");
+    }
+    // Relaxed static stability: an analysis that succeeds but has no steady state reports
+    // it per output, exit 0.
+    let (code, out, _) = run(&[
+        "transfer",
+        "aircraft/relaxed-stability-longitudinal.toml",
+        "--steady-state",
+        "1",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("unstable"), "{out}");
+}
