@@ -203,3 +203,46 @@ fn turn_pull_up_and_linearize() {
     assert!(out.starts_with("model,matrix,row"), "{out}");
     assert!(out.contains("longitudinal,A,u,ft/s,alpha,rad"));
 }
+
+#[test]
+fn engine_out_of_a_single_engine_fighter_cannot_hold_level_flight() {
+    let (code, _, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--engine-out",
+        "f100",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("trim failed") && err.contains("flight_path"),
+        "{err}"
+    );
+    let (code, _, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--engine-out",
+        "left",
+        "--speed",
+        "502",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("engines: f100"), "{err}");
+    // Gliding with the engine out (γ free at idle): a descent.
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--engine-out",
+        "f100",
+        "--throttle",
+        "0",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let gamma: f64 = csv_column(&csv, "gamma_deg")[0].parse().unwrap();
+    assert!(gamma < -1.0, "{gamma}");
+}

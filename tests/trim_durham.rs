@@ -317,3 +317,110 @@ fn problem_6_skidding_turn_at_beta_minus_15_deg() {
     assert!((t.controls[2] - hand[1]).abs() < 1e-9 && (t.controls[3] - hand[2]).abs() < 1e-9);
     assert!(t.bank_rad.abs() < 1e-15 && t.gamma_rad.abs() < 1e-10);
 }
+
+/// The twin-engine airplane with its thrust split between two engines at y = ±15 ft
+/// (illustrative: the book gives no engine position), the right one failed.
+fn twin_engine_out() -> (DerivativeAircraft, NonlinearModel, f64) {
+    use phugoid::dynamics::propulsion::ThrustModel;
+    let (ac, mut m) = load("aircraft/twin-engine.toml");
+    let y = 15.0 * phugoid::units::FOOT;
+    let mut left = m.engines[0].clone();
+    if let ThrustModel::Coefficient { ct_ref, ct_v, .. } = &mut left.thrust {
+        // Each engine half the reference thrust; both share the thrust-increment control,
+        // which the trim frees so the working engine delivers the whole thrust.
+        *ct_ref *= 0.5;
+        *ct_v *= 0.5;
+    }
+    left.name = "left".into();
+    left.position_m = [0.0, -y, 0.0];
+    let mut right = left.clone();
+    right.name = "right".into();
+    right.position_m = [0.0, y, 0.0];
+    right.operating = false;
+    m.engines = vec![left, right];
+    (ac, m, y)
+}
+
+/// Problem 4: right engine out, steady straight symmetric flight (β = 0, p = r = 0) with θ
+/// given (here from the longitudinal trim): the left engine's thrust T gives N_T = y T
+/// (nose right, toward the dead engine). By hand, with linear aerodynamics:
+///   C_ℓδa δa + C_ℓδr δr = 0,  C_nδa δa + C_nδr δr = −N_T/(q̄Sb)   → δa, δr;
+///   side force C_yδr δr q̄S + W sin φ cos θ = 0                   → φ.
+/// Possible, as Durham's problem asks: the rudder cancels N_T, the aileron the rudder's
+/// rolling moment, and a bank toward the live engine balances the rudder's side force.
+#[test]
+fn problem_4_engine_out_straight_symmetric_flight() {
+    let (ac, m, y) = twin_engine_out();
+    let r = &ac.reference;
+    let c = lat(&ac);
+    let mut spec = TrimSpec::level(r.airspeed_m_s, r.altitude_m);
+    spec.bank_limit_rad = Some(std::f64::consts::FRAC_PI_2); // no practical limit
+    let t = trim::trim(&m, &spec).expect("trims");
+    assert!(t.beta_rad.abs() < 1e-15);
+    let qs = r.dynamic_pressure_pa() * ac.geometry.wing_area_m2;
+    let qsb = qs * ac.geometry.span_m;
+    let n_t = y * t.thrust_n;
+    let hand = Matrix2::new(c.cl_da, c.cl_dr, c.cn_da, c.cn_dr)
+        .lu()
+        .solve(&Vector2::new(0.0, -n_t / qsb))
+        .expect("solvable");
+    let w = ac.mass.mass_kg * G0;
+    let phi = (-c.cy_dr * hand[1] * qs / (w * t.pitch_rad.cos())).asin();
+    println!(
+        "problem 4: N_T {:.0} N m, da {:.4} deg (hand {:.4}), dr {:.4} deg (hand {:.4}), phi {:.4} deg (hand {:.4})",
+        n_t,
+        t.controls[2].to_degrees(),
+        hand[0].to_degrees(),
+        t.controls[3].to_degrees(),
+        hand[1].to_degrees(),
+        t.bank_rad.to_degrees(),
+        phi.to_degrees()
+    );
+    assert!((t.controls[2] - hand[0]).abs() < 1e-9 && (t.controls[3] - hand[1]).abs() < 1e-9);
+    assert!((t.bank_rad - phi).abs() < 1e-9);
+    // The bank is toward the live (left) engine, and more than the FAR 5° (problem 5).
+    assert!(t.bank_rad < -5f64.to_radians(), "{}", t.bank_rad);
+}
+
+/// Problem 5: the same with the bank limited to |φ| ≤ 5° (FAR): the zero-sideslip trim
+/// needs more, so φ is held at the limit and β is free — the least |β| compatible with the
+/// limit. By hand: with φ = ±5°, the three lateral equations are linear in (β, δa, δr):
+///   [C_ℓβ C_ℓδa C_ℓδr; C_nβ C_nδa C_nδr; C_yβ 0 C_yδr] (β, δa, δr) =
+///   (0, −N_T/(q̄Sb), −W sin φ cos θ/(q̄S)).
+#[test]
+fn problem_5_engine_out_with_bank_limit() {
+    let (ac, m, y) = twin_engine_out();
+    let r = &ac.reference;
+    let c = lat(&ac);
+    let limit = 5f64.to_radians();
+    let mut spec = TrimSpec::level(r.airspeed_m_s, r.altitude_m);
+    spec.bank_limit_rad = Some(limit);
+    let t = trim::trim(&m, &spec).expect("trims");
+    assert!((t.bank_rad.abs() - limit).abs() < 1e-15, "{}", t.bank_rad);
+    assert!(!t.notes.is_empty());
+    let qs = r.dynamic_pressure_pa() * ac.geometry.wing_area_m2;
+    let qsb = qs * ac.geometry.span_m;
+    let n_t = y * t.thrust_n;
+    let w = ac.mass.mass_kg * G0;
+    let lhs = Matrix3::new(
+        c.cl_beta, c.cl_da, c.cl_dr, c.cn_beta, c.cn_da, c.cn_dr, c.cy_beta, 0.0, c.cy_dr,
+    );
+    let rhs = Vector3::new(
+        0.0,
+        -n_t / qsb,
+        -w * t.bank_rad.sin() * t.pitch_rad.cos() / qs,
+    );
+    let hand = lhs.lu().solve(&rhs).expect("solvable");
+    println!(
+        "problem 5: phi {:.2} deg, beta {:.4} deg (hand {:.4}), da {:.4} (hand {:.4}), dr {:.4} (hand {:.4})",
+        t.bank_rad.to_degrees(),
+        t.beta_rad.to_degrees(),
+        hand[0].to_degrees(),
+        t.controls[2].to_degrees(),
+        hand[1].to_degrees(),
+        t.controls[3].to_degrees(),
+        hand[2].to_degrees()
+    );
+    assert!((t.beta_rad - hand[0]).abs() < 1e-9);
+    assert!((t.controls[2] - hand[1]).abs() < 1e-9 && (t.controls[3] - hand[2]).abs() < 1e-9);
+}

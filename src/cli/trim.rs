@@ -50,6 +50,14 @@ pub struct TrimArgs {
     /// Rudder held at this deflection (sideslip and bank free), e.g. 10deg.
     #[arg(long, allow_hyphen_values = true)]
     pub rudder: Option<String>,
+    /// Make an engine inoperative for this run (engine name in the file; derivative models
+    /// have one engine, `engine`). Repeatable.
+    #[arg(long, value_name = "ENGINE")]
+    pub engine_out: Vec<String>,
+    /// Straight flight with zero sideslip and free bank, but |bank| at most this (e.g. 5deg);
+    /// beyond it the bank is held at the limit and sideslip is free (Durham ch. 7 problem 5).
+    #[arg(long)]
+    pub bank_limit: Option<String>,
     /// Throttle held at this setting (0-1): the flight-path angle becomes free.
     #[arg(long)]
     pub throttle: Option<f64>,
@@ -179,12 +187,29 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let aircraft = load_aircraft_with(&args.file, &overrides)?;
-    let Some(model) = aircraft.nonlinear.as_ref() else {
+    let Some(mut model) = aircraft.nonlinear.clone() else {
         return Err(Failure::input(format!(
             "{}: a state-space file cannot be trimmed (it has no nonlinear model)",
             args.file.display()
         )));
     };
+    for name in &args.engine_out {
+        match model.engines.iter_mut().find(|e| &e.name == name) {
+            Some(e) => e.operating = false,
+            None => {
+                return Err(Failure::input(format!(
+                    "--engine-out {name}: no such engine (engines: {})",
+                    model
+                        .engines
+                        .iter()
+                        .map(|e| e.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        }
+    }
+    let model = &model;
     let fu = aircraft.units;
     let units = args.units.unwrap_or(fu);
     let reference = model.reference.as_ref();
@@ -237,6 +262,7 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
     base.load_factor = args.load_factor;
     base.pitch_rate_rad_s = angle(&args.pitch_rate, "--pitch-rate")?;
     base.beta_rad = angle(&args.beta, "--beta")?;
+    base.bank_limit_rad = angle(&args.bank_limit, "--bank-limit")?;
     if args.pull_up || base.pitch_rate_rad_s.is_some() {
         base.maneuver = Maneuver::PullUp;
     }
@@ -315,6 +341,11 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
         }
     }
     let results = trim::sweep(model, &specs);
+    for t in results.iter().flatten() {
+        for n in &t.notes {
+            eprintln!("note: {n}");
+        }
+    }
     let failures: Vec<String> = results
         .iter()
         .filter_map(|r| r.as_ref().err().map(ToString::to_string))

@@ -73,6 +73,10 @@ pub struct TrimSpec {
     pub load_factor: Option<f64>,
     pub pitch_rate_rad_s: Option<f64>,
     pub beta_rad: Option<f64>,
+    /// Straight flight with zero sideslip and the bank free, but |φ| ≤ this limit; when the
+    /// zero-sideslip trim needs more bank, the bank is held at the limit and β is free, which
+    /// gives the least sideslip (Durham ch. 7 problems 4–5, engine out).
+    pub bank_limit_rad: Option<f64>,
     /// Controls held at a value (index, internal units).
     pub fixed_controls: Vec<(usize, f64)>,
     /// User overrides: a variable fixed to a value, or made free (`None`).
@@ -93,6 +97,7 @@ impl TrimSpec {
             load_factor: None,
             pitch_rate_rad_s: None,
             beta_rad: None,
+            bank_limit_rad: None,
             fixed_controls: Vec::new(),
             overrides: Vec::new(),
         }
@@ -172,6 +177,8 @@ pub struct Trim {
     pub iterations: usize,
     /// Names of the free variables.
     pub free: Vec<String>,
+    /// Observations about how the trim was found (e.g. a bank limit applied).
+    pub notes: Vec<String>,
     pub airspeed_m_s: f64,
     pub alpha_rad: f64,
     pub beta_rad: f64,
@@ -448,6 +455,11 @@ impl TrimSpec {
                             vars.push((Variable::Beta, 0.0, true));
                             vars.push((Variable::Bank, 0.0, true));
                         }
+                        // Zero sideslip, bank free (engine out, problem 4).
+                        (None, false) if self.bank_limit_rad.is_some() => {
+                            vars.push((Variable::Beta, 0.0, false));
+                            vars.push((Variable::Bank, 0.0, true));
+                        }
                         // Wings level.
                         (None, false) => {
                             vars.push((Variable::Beta, 0.0, true));
@@ -493,7 +505,35 @@ impl TrimSpec {
 
 /// Trim a model for a flight condition.
 pub fn trim(model: &NonlinearModel, spec: &TrimSpec) -> Result<Trim, TrimError> {
-    trim_from(model, spec, None)
+    trim_limited(model, spec, None)
+}
+
+/// Trim with the bank limit of [`TrimSpec::bank_limit_rad`] applied: the zero-sideslip trim,
+/// or, if it banks beyond the limit, the trim at the limit with β free.
+fn trim_limited(
+    model: &NonlinearModel,
+    spec: &TrimSpec,
+    start: Option<&Trim>,
+) -> Result<Trim, TrimError> {
+    let t = trim_from(model, spec, start)?;
+    let Some(limit) = spec.bank_limit_rad else {
+        return Ok(t);
+    };
+    if t.bank_rad.abs() <= limit.abs() {
+        return Ok(t);
+    }
+    let mut s = spec.clone();
+    s.overrides
+        .push((Variable::Bank, Some(limit.abs().copysign(t.bank_rad))));
+    s.overrides.push((Variable::Beta, None));
+    s.bank_limit_rad = None;
+    let mut at_limit = trim_from(model, &s, Some(&t))?;
+    at_limit.notes.push(format!(
+        "(bank held at its limit {:.2} deg: the zero-sideslip trim needs {:.2} deg)",
+        limit.abs().to_degrees(),
+        t.bank_rad.to_degrees()
+    ));
+    Ok(at_limit)
 }
 
 /// Trim many flight conditions, each starting from the previous solution when it converged
@@ -502,7 +542,7 @@ pub fn sweep(model: &NonlinearModel, specs: &[TrimSpec]) -> Vec<Result<Trim, Tri
     let mut out: Vec<Result<Trim, TrimError>> = Vec::with_capacity(specs.len());
     let mut last: Option<Trim> = None;
     for s in specs {
-        let r = trim_from(model, s, last.as_ref());
+        let r = trim_limited(model, s, last.as_ref());
         if let Ok(t) = &r {
             last = Some(t.clone());
         }
@@ -769,6 +809,7 @@ fn finish(
             .iter()
             .map(|&i| variable_name(m, p.base[i].0))
             .collect(),
+        notes: Vec::new(),
         airspeed_m_s: e.airspeed_m_s,
         alpha_rad: e.alpha_rad,
         beta_rad: e.beta_rad,
