@@ -14,7 +14,9 @@ pub const POUND_FORCE: f64 = 4.448_221_615_260_5;
 pub const SLUG: f64 = POUND_FORCE / FOOT;
 
 /// A declared system of units.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum UnitSystem {
     /// lbf, slug, ft, ft/s, slug·ft² (Durham's examples).

@@ -6,7 +6,7 @@ use serde::Deserialize;
 use crate::units::UnitSystem;
 
 /// Top level of an aircraft file.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FileSchema {
     pub name: String,
@@ -34,14 +34,26 @@ pub struct FileSchema {
     /// Vehicle data for the spherical-Earth long-period analysis (`phugoid orbital`); parsed
     /// and validated by the `orbital` module, not here.
     #[serde(default)]
+    #[schemars(with = "Option<serde_json::Map<String, serde_json::Value>>")]
     pub orbital: Option<toml::Value>,
     /// Nonlinear model: build-up aerodynamics, propulsion, atmosphere (docs/aircraft-format.md).
     #[serde(default)]
+    #[schemars(with = "Option<serde_json::Map<String, serde_json::Value>>")]
     pub nonlinear: Option<super::nonlinear::NonlinearSchema>,
 }
 
 /// Axis system of the inertias and lateral-directional moment derivatives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize, clap::ValueEnum)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Deserialize,
+    serde::Serialize,
+    clap::ValueEnum,
+    schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Axes {
     /// Stability axes: x along the projection of the reference velocity (Durham §2.2).
@@ -50,7 +62,7 @@ pub enum Axes {
     Body,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MassSchema {
     #[serde(default)]
@@ -68,7 +80,7 @@ pub struct MassSchema {
     pub iyz: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GeometrySchema {
     pub wing_area: f64,
@@ -78,7 +90,7 @@ pub struct GeometrySchema {
     pub thrust_angle_deg: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ReferenceSchema {
     pub altitude: f64,
@@ -101,14 +113,14 @@ pub struct ReferenceSchema {
 }
 
 /// C_T_V: a number, or the name of a thrust law.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum ThrustLawSchema {
     Value(f64),
     Named(String),
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DerivativesSchema {
     #[serde(rename = "CL_alpha")]
@@ -173,7 +185,7 @@ pub struct DerivativesSchema {
     pub cy_dn: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PropulsionSchema {
     #[serde(default)]
@@ -181,7 +193,7 @@ pub struct PropulsionSchema {
 }
 
 /// The four control roles of Durham's linear model, each optional.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ControlsSchema {
     #[serde(default)]
@@ -194,7 +206,7 @@ pub struct ControlsSchema {
     pub yaw: Option<ControlSchema>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ControlSchema {
     pub name: String,
@@ -206,7 +218,7 @@ pub struct ControlSchema {
     pub max: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StateSpaceSchema {
     pub states: Vec<String>,
