@@ -48,6 +48,7 @@ fn generated() -> String {
             props.insert(alias.to_string(), p);
         }
     }
+    add_descriptions(&mut schema);
     schema.insert(
         "title".to_string(),
         Value::String("phugoid aircraft file".to_string()),
@@ -63,6 +64,167 @@ fn generated() -> String {
     let mut text = serde_json::to_string_pretty(&schema).expect("schema serializes");
     text.push('\n');
     text
+}
+
+/// Descriptions of the keys, section by section, from the tables of docs/aircraft-format.md:
+/// `(section, key) -> "meaning (unit …; default …; required …)"`, plus each section's heading.
+/// Section "" is the top level.
+fn documented_keys() -> (
+    std::collections::BTreeMap<(String, String), String>,
+    std::collections::BTreeMap<String, String>,
+) {
+    let text = std::fs::read_to_string(repo_path("docs/aircraft-format.md")).unwrap();
+    let mut keys = std::collections::BTreeMap::new();
+    let mut headings = std::collections::BTreeMap::new();
+    let mut section: Option<String> = None;
+    let mut header: Vec<String> = Vec::new();
+    for line in text.lines() {
+        if let Some(h) = line.strip_prefix("## ") {
+            header.clear();
+            section = if h == "Top level" {
+                Some(String::new())
+            } else if let Some(rest) = h.strip_prefix("`[") {
+                let (name, tail) = rest.split_once("]`").unwrap_or((rest, ""));
+                let name = name.split('.').next().unwrap_or(name).to_string();
+                let tail = tail.trim_start_matches(':').trim();
+                if !tail.is_empty() {
+                    headings.insert(name.clone(), tail.to_string());
+                }
+                Some(name)
+            } else {
+                None
+            };
+            continue;
+        }
+        let Some(sec) = &section else { continue };
+        if !line.starts_with('|') {
+            continue;
+        }
+        let cells: Vec<String> = line
+            .trim_matches('|')
+            .split(" | ")
+            .map(|c| c.trim().to_string())
+            .collect();
+        if cells.first().is_some_and(|c| c == "key") {
+            header = cells;
+            continue;
+        }
+        if header.is_empty() || !cells.first().is_some_and(|c| c.starts_with('`')) {
+            continue;
+        }
+        let mut parts = Vec::new();
+        for (h, c) in header.iter().zip(&cells).skip(1) {
+            if c.is_empty() || c == "—" {
+                continue;
+            }
+            parts.push(match h.as_str() {
+                "meaning" => c.clone(),
+                other => format!("{other}: {c}"),
+            });
+        }
+        let description = parts.join("; ").replace('`', "");
+        for key in cells[0].split('`').skip(1).step_by(2) {
+            keys.insert((sec.clone(), key.to_string()), description.clone());
+        }
+    }
+    (keys, headings)
+}
+
+/// The `$defs` name that a top-level section's property refers to.
+fn section_def(root: &Value, section: &str) -> Option<String> {
+    let p = &root["properties"][section];
+    let r = p["anyOf"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .chain([&p["additionalProperties"]])
+        .find_map(|a| a["$ref"].as_str())?;
+    Some(r.trim_start_matches("#/$defs/").to_string())
+}
+
+fn add_descriptions(schema: &mut schemars::Schema) {
+    let (keys, headings) = documented_keys();
+    let root = schema.as_value().clone();
+    let Some(obj) = schema.as_object_mut() else {
+        return;
+    };
+    let mut set = |props: Option<&mut Value>, key: &str, d: &str| {
+        if let Some(p) = props
+            .and_then(|p| p.get_mut(key))
+            .and_then(Value::as_object_mut)
+        {
+            p.entry("description")
+                .or_insert_with(|| Value::String(d.to_string()));
+        }
+    };
+    for ((section, key), d) in &keys {
+        if section.is_empty() {
+            set(obj.get_mut("properties"), key, d);
+            continue;
+        }
+        // [controls] documents the keys of each control entry.
+        let def = if section == "controls" {
+            Some("ControlSchema".to_string())
+        } else {
+            section_def(&root, section)
+        };
+        if let Some(def) = def {
+            let props = obj
+                .get_mut("$defs")
+                .and_then(|d| d.get_mut(&def))
+                .and_then(|d| d.get_mut("properties"));
+            set(props, key, d);
+        }
+    }
+    for (section, d) in &headings {
+        set(obj.get_mut("properties"), section, d);
+    }
+    let sections: Vec<String> = root["properties"]
+        .as_object()
+        .into_iter()
+        .flatten()
+        .filter(|(k, _)| section_def(&root, k).is_some())
+        .map(|(k, _)| k.clone())
+        .collect();
+    for section in sections {
+        let d = format!("the [{section}] table (docs/aircraft-format.md)");
+        set(obj.get_mut("properties"), &section, &d);
+    }
+    for (role, d) in [
+        ("thrust", "thrust control δ_T (throttle)"),
+        ("pitch", "pitch control δ_m (elevator)"),
+        ("roll", "roll control δ_ℓ (aileron)"),
+        ("yaw", "yaw control δ_n (rudder)"),
+    ] {
+        let props = obj
+            .get_mut("$defs")
+            .and_then(|d| d.get_mut("ControlsSchema"))
+            .and_then(|d| d.get_mut("properties"));
+        set(props, role, d);
+    }
+}
+
+#[test]
+fn every_key_of_the_loader_is_documented() {
+    // Each property the loader accepts has a description, taken from
+    // docs/aircraft-format.md (or its doc comment): the format reference misses no key.
+    let schema: Value = serde_json::from_str(&generated()).unwrap();
+    let mut missing = Vec::new();
+    let mut visit = |name: &str, s: &Value| {
+        for (k, p) in s["properties"].as_object().into_iter().flatten() {
+            if p.get("description").is_none() {
+                missing.push(format!("{name}.{k}"));
+            }
+        }
+    };
+    visit("(top level)", &schema);
+    for (name, d) in schema["$defs"].as_object().into_iter().flatten() {
+        visit(name, d);
+    }
+    assert!(
+        missing.is_empty(),
+        "keys without a description in docs/aircraft-format.md: {missing:?}"
+    );
 }
 
 #[test]
