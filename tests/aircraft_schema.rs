@@ -148,7 +148,7 @@ fn add_descriptions(schema: &mut schemars::Schema) {
     let Some(obj) = schema.as_object_mut() else {
         return;
     };
-    let mut set = |props: Option<&mut Value>, key: &str, d: &str| {
+    let set = |props: Option<&mut Value>, key: &str, d: &str| {
         if let Some(p) = props
             .and_then(|p| p.get_mut(key))
             .and_then(Value::as_object_mut)
