@@ -255,6 +255,28 @@ const CASES: &[(&str, &str, usize, usize, Option<&str>)] = &[
         2,
         None,
     ),
+    (
+        "nonlinear-unknown-variable.toml",
+        "unknown variable `alhpa_rad`",
+        34,
+        6,
+        Some("did you mean `alpha_rad`?"),
+    ),
+    (
+        "nonlinear-unknown-table.toml",
+        "unknown table `CDD`",
+        35,
+        6,
+        Some("did you mean `CD`?"),
+    ),
+    ("nonlinear-missing-csv.toml", "cannot read", 30, 39, None),
+    (
+        "nonlinear-table-size.toml",
+        "4 values given, the breakpoints need 5",
+        29,
+        87,
+        None,
+    ),
 ];
 
 #[test]

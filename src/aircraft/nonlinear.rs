@@ -418,8 +418,18 @@ impl Context<'_> {
                     ),
                 ));
             }
+            let inline = t.values.is_some();
             let table = Table::new(&name, breakpoints, values, edge).map_err(|e| {
-                self.error_at(&["nonlinear", "tables", name.as_str()], e.to_string())
+                let key = match e {
+                    crate::tables::TableError::WrongSize { .. } if inline => "values",
+                    crate::tables::TableError::NotIncreasing { .. } if inline => "breakpoints",
+                    _ => "",
+                };
+                let mut path = vec!["nonlinear", "tables", name.as_str()];
+                if !key.is_empty() {
+                    path.push(key);
+                }
+                self.error_at(&path, e.to_string())
             })?;
             table_names.push(name.clone());
             tables.push(BoundTable { table, inputs });
