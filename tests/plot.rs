@@ -66,6 +66,9 @@ fn pole_maps_have_every_mode_and_labelled_axes() {
     has(&t, "spiral: λ =");
     has(&t, "real part σ (1/s)");
     has(&t, "imaginary part ω_d (rad/s)");
+    // The phugoid and spiral are 30-250 times slower than the fastest roots: zoomed panels.
+    has(&t, "longitudinal model: slow poles (zoom near the origin)");
+    has(&t, "lateral model: slow poles (zoom near the origin)");
     // Deterministic output.
     assert_eq!(svg, plot::modes_figure(&items, None, None).unwrap());
 }

@@ -93,16 +93,26 @@ pub fn modes_figure(
         .max()
         .unwrap_or(0);
     let argand_h = if argand.is_some() { PANEL_H } else { 0 };
+    let zooms: Vec<Option<f64>> = models.iter().map(|m| zoom_radius(m.analysis)).collect();
+    let zoom_h = if zooms.iter().any(Option::is_some) {
+        PANEL_H
+    } else {
+        0
+    };
     let width = COLUMN_W * cols as u32;
-    let height = PANEL_H + argand_h + TRACE_H * traces as u32;
+    let height = PANEL_H + zoom_h + argand_h + TRACE_H * traces as u32;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).rendered()?;
         let columns = root.split_evenly((1, cols));
-        for (m, column) in models.iter().zip(&columns) {
+        for ((m, column), zoom) in models.iter().zip(&columns).zip(&zooms) {
             let (poles, rest) = column.split_vertically(PANEL_H);
-            pole_map(&poles, m.analysis)?;
+            pole_map(&poles, m.analysis, None)?;
+            let (zoom_area, rest) = rest.split_vertically(zoom_h);
+            if zoom.is_some() {
+                pole_map(&zoom_area, m.analysis, *zoom)?;
+            }
             let (argand_area, responses) = rest.split_vertically(argand_h);
             if let Some(n) = argand {
                 match m.analysis.modes.iter().find(|md| md.number == n) {
@@ -136,24 +146,48 @@ where
     .rendered()
 }
 
-/// Pole map: every eigenvalue in the complex plane, one legend entry per mode.
+/// Ratio of the largest |λ| to a slow mode's above which the pole map gets a zoomed panel.
+const ZOOM_RATIO: f64 = 20.0;
+
+/// The radius of the zoomed pole map: the largest |λ| among the non-zero roots more than
+/// [`ZOOM_RATIO`] times slower than the fastest, if any.
+fn zoom_radius(a: &ModalAnalysis) -> Option<f64> {
+    let mags: Vec<f64> = a.eigenvalues.iter().map(|r| r.re.hypot(r.im)).collect();
+    let big = mags.iter().copied().fold(0.0f64, f64::max);
+    let r = mags
+        .iter()
+        .copied()
+        .filter(|&m| m > 0.0 && m * ZOOM_RATIO < big)
+        .fold(0.0f64, f64::max);
+    (r > 0.0).then_some(r)
+}
+
+/// Pole map: every eigenvalue in the complex plane, one legend entry per mode; with `zoom`,
+/// only the modes within that radius of the origin.
 fn pole_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     a: &ModalAnalysis,
+    zoom: Option<f64>,
 ) -> Result<(), PlotError>
 where
     DB::ErrorType: 'static,
 {
-    let re = a.eigenvalues.iter().map(|r| r.re);
+    let inside = |r: &crate::modes::Root| zoom.is_none_or(|z| r.re.hypot(r.im) <= z * (1.0 + 1e-9));
+    let shown: Vec<&modes::Mode> = a.modes.iter().filter(|m| inside(&m.eigenvalue)).collect();
+    let roots: Vec<&crate::modes::Root> = shown
+        .iter()
+        .flat_map(|m| m.roots.iter().filter_map(|&k| a.eigenvalues.get(k)))
+        .collect();
+    let re = roots.iter().map(|r| r.re);
     let (mut x0, mut x1) = re.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    let ymax = a.eigenvalues.iter().fold(0.0f64, |m, r| m.max(r.im.abs()));
+    let ymax = roots.iter().fold(0.0f64, |m, r| m.max(r.im.abs()));
     if x1 - x0 <= 0.0 {
         (x0, x1) = (-1.0, 1.0);
     }
     let (x0, x1) = padded(x0, x1, 0.12);
     // Head-room above the highest pole for the legend (about 20 px per mode in a
     // plot area of about 360 px), keeping the axis symmetric about the real axis.
-    let legend = ((20 * a.modes.len() + 16) as f64 / 360.0).min(0.4);
+    let legend = ((20 * shown.len() + 36) as f64 / 360.0).min(0.4);
     let ymax = if ymax > 0.0 {
         ymax / (2.0 * (0.47 - legend))
     } else {
@@ -162,7 +196,10 @@ where
     let unit = &a.time_unit;
     let mut chart = ChartBuilder::on(area)
         .caption(
-            format!("{} model: poles (eigenvalues)", a.model),
+            match zoom {
+                None => format!("{} model: poles (eigenvalues)", a.model),
+                Some(_) => format!("{} model: slow poles (zoom near the origin)", a.model),
+            },
             (FONT, TITLE_SIZE),
         )
         .margin(14)
@@ -190,6 +227,9 @@ where
         .draw_series(LineSeries::new([(0.0, -ymax), (0.0, ymax)], axis))
         .rendered()?;
     for (i, mode) in a.modes.iter().enumerate() {
+        if !inside(&mode.eigenvalue) {
+            continue;
+        }
         let c = color(i);
         let pts: Vec<(f64, f64)> = mode
             .roots
