@@ -168,3 +168,29 @@ fn nominal_trim_linearization_is_accurate_and_decoupled() {
         "{ours} vs {expected}"
     );
 }
+
+/// The engine's power state is part of the longitudinal block, through which the throttle
+/// acts. By hand at 502 ft/s, sea level (pow = cpow = 9.0 % < 50, so RTAU(0) = 1 s⁻¹ and
+/// ṗow = cpow − pow): ∂ṗow/∂pow = −1 s⁻¹, ∂ṗow/∂thtl = 64.94 %/unit (TGEAR slope), and
+/// ∂u̇/∂pow = (T_mil − T_idle)/(50 m) with the tables interpolated at Mach 0.4495:
+/// idle 60 + (−1020 − 60) t, mil 12610 + (12640 − 12610) t, t = (M − 0.4)/0.2.
+#[test]
+fn engine_state_in_the_longitudinal_block() {
+    let m = f16();
+    let t = trim::trim(&m, &TrimSpec::level(502.0 * FOOT, 0.0)).expect("trims");
+    let lin = trim::linearize::linearize(&m, &t.state, &t.controls).expect("linearizes");
+    let lon = trim::linearize::blocks(&m, &lin).longitudinal;
+    assert_eq!(lon.states[4].name, "f100_power");
+    assert!((lon.a[(4, 4)] + 1.0).abs() < 1e-8, "{}", lon.a[(4, 4)]);
+    assert!((lon.b[(4, 0)] - 64.94).abs() < 1e-6, "{}", lon.b[(4, 0)]);
+    let tm = (t.mach - 0.4) / 0.2;
+    let idle = 60.0 + (-1020.0 - 60.0) * tm;
+    let mil = 12610.0 + (12640.0 - 12610.0) * tm;
+    let mass_slug = 20500.0 / 32.17;
+    let expected = (mil - idle) / 50.0 / mass_slug; // ft/s² per percent
+    let ours = lon.a[(0, 4)] / FOOT;
+    assert!(
+        (ours - expected).abs() < 1e-7 * expected,
+        "{ours} vs {expected}"
+    );
+}

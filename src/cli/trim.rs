@@ -365,7 +365,7 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
             );
         }
         let blocks: LinearModels = trim::linearize::blocks(model, &lin);
-        let ab = linear::to_alpha_beta_states(&blocks, t.airspeed_m_s, t.alpha_rad);
+        let ab = trim::linearize::to_alpha_beta(&blocks, t.airspeed_m_s, t.alpha_rad);
         Ok(vec![
             linear::convert_units(&ab.longitudinal, units),
             linear::convert_units(&ab.lateral, units),

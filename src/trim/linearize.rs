@@ -139,9 +139,9 @@ pub fn linearize(
     })
 }
 
-/// The body-axis longitudinal (u, w, q, θ) and lateral-directional (v, p, r, φ) blocks of a
-/// full linearization, with inputs (thrust, pitch) and (roll, yaw) controls — the shape of
-/// [`crate::linear::linearize`]. Valid as a decoupled pair when the trim is symmetric
+/// The body-axis longitudinal (u, w, q, θ, then any engine states) and lateral-directional
+/// (v, p, r, φ) blocks of a full linearization, with inputs (thrust, pitch) and (roll, yaw)
+/// controls — the shape of [`crate::linear::linearize`] (without engine states). Valid as a decoupled pair when the trim is symmetric
 /// (straight, wings-level, no sideslip); use [`Linearization::full`] otherwise.
 pub fn blocks(model: &NonlinearModel, lin: &Linearization) -> LinearModels {
     use crate::aircraft::ControlRole::*;
@@ -160,12 +160,12 @@ pub fn blocks(model: &NonlinearModel, lin: &Linearization) -> LinearModels {
             time_unit: "s".to_string(),
         }
     };
+    // Engine states (e.g. the F-16's power level) belong to the longitudinal block: through
+    // them the throttle acts.
+    let mut long = vec![dynamics::U, dynamics::W, dynamics::Q, dynamics::THETA];
+    long.extend(dynamics::N_RIGID..full.states.len());
     LinearModels {
-        longitudinal: pick(
-            "longitudinal",
-            &[dynamics::U, dynamics::W, dynamics::Q, dynamics::THETA],
-            &[Thrust, Pitch],
-        ),
+        longitudinal: pick("longitudinal", &long, &[Thrust, Pitch]),
         lateral: pick(
             "lateral",
             &[dynamics::V, dynamics::P, dynamics::R, dynamics::PHI],
@@ -193,4 +193,32 @@ pub fn coupling(lin: &Linearization) -> f64 {
         }
     }
     worst
+}
+
+/// Replace w by α and v by β in body-axis blocks from [`blocks`] (any number of extra
+/// longitudinal states after θ): Δα = (u₀Δw − w₀Δu)/V², Δβ = Δv/V (Durham app. A), with
+/// (u₀, w₀) = V(cos α₀, sin α₀) at the trim; A' = T A T⁻¹, B' = T B.
+pub fn to_alpha_beta(models: &LinearModels, airspeed: f64, alpha: f64) -> LinearModels {
+    let (u0, w0) = (airspeed * alpha.cos(), airspeed * alpha.sin());
+    let v2 = airspeed * airspeed;
+    let n = models.longitudinal.n_states();
+    let mut t = DMatrix::identity(n, n);
+    t[(1, 0)] = -w0 / v2;
+    t[(1, 1)] = u0 / v2;
+    let mut t_inv = DMatrix::identity(n, n);
+    t_inv[(1, 0)] = w0 / u0;
+    t_inv[(1, 1)] = v2 / u0;
+    let mut long_states = models.longitudinal.states.clone();
+    long_states[1] = Signal::new("alpha", "rad");
+    let nl = models.lateral.n_states();
+    let mut lt = DMatrix::identity(nl, nl);
+    lt[(0, 0)] = 1.0 / airspeed;
+    let mut lt_inv = DMatrix::identity(nl, nl);
+    lt_inv[(0, 0)] = airspeed;
+    let mut lat_states = models.lateral.states.clone();
+    lat_states[0] = Signal::new("beta", "rad");
+    LinearModels {
+        longitudinal: models.longitudinal.transformed(&t, &t_inv, long_states),
+        lateral: models.lateral.transformed(&lt, &lt_inv, lat_states),
+    }
 }
