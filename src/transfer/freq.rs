@@ -85,19 +85,34 @@ fn factor_angle(w: f64, r: Complex<f64>) -> f64 {
 /// (20 log₁₀|g(jω)|, continuous phase in rad) of `f` times `k`.
 pub fn mag_phase(f: &TransferFunction, k: f64, w: f64) -> (f64, f64) {
     let kg = k * f.gain;
-    let mut db = 20.0 * kg.abs().log10();
     let mut ph = if kg < 0.0 { std::f64::consts::PI } else { 0.0 };
     let s = Complex::new(0.0, w);
+    // |g|² as a ratio of products of squared distances, one logarithm at the end; the
+    // factor-by-factor sum of logarithms is the fallback if a product leaves f64's range.
+    let (mut num, mut den) = (1.0_f64, 1.0_f64);
     for z in &f.zeros {
         let z = z.complex();
-        db += 20.0 * (s - z).norm().log10();
+        num *= (s - z).norm_sqr();
         ph += factor_angle(w, z);
     }
     for p in &f.poles {
         let p = p.complex();
-        db -= 20.0 * (s - p).norm().log10();
+        den *= (s - p).norm_sqr();
         ph -= factor_angle(w, p);
     }
+    let ok = |x: f64| x.is_finite() && x > 0.0;
+    let db = if ok(num) && ok(den) {
+        20.0 * kg.abs().log10() + 10.0 * (num / den).log10()
+    } else {
+        let mut db = 20.0 * kg.abs().log10();
+        for z in &f.zeros {
+            db += 20.0 * (s - z.complex()).norm().log10();
+        }
+        for p in &f.poles {
+            db -= 20.0 * (s - p.complex()).norm().log10();
+        }
+        db
+    };
     (db, ph)
 }
 
