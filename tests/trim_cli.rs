@@ -246,3 +246,26 @@ fn engine_out_of_a_single_engine_fighter_cannot_hold_level_flight() {
     let gamma: f64 = csv_column(&csv, "gamma_deg")[0].parse().unwrap();
     assert!(gamma < -1.0, "{gamma}");
 }
+
+#[test]
+fn ranges_sweep() {
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/f16.toml",
+        "--speed",
+        "300ft/s..400ft/s:50ft/s",
+        "--altitude",
+        "0,10000ft",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v = csv_column(&csv, "airspeed_ft_s");
+    let h = csv_column(&csv, "altitude_ft");
+    assert_eq!(v.len(), 6);
+    assert_eq!(h[0], "0");
+    let v1: f64 = v[1].parse().unwrap();
+    assert!((v1 - 350.0).abs() < 1e-9, "{v:?}");
+    let (code, _, err) = run(&["trim", "aircraft/f16.toml", "--speed", "400..300:10"]);
+    assert_eq!(code, 2, "{err}");
+}

@@ -16,8 +16,8 @@ use phugoid::units::{Dimension, FOOT, UnitSystem};
 pub struct TrimArgs {
     /// Aircraft definition (TOML) with a nonlinear model or derivatives, e.g. aircraft/f16.toml.
     pub file: std::path::PathBuf,
-    /// True airspeed, e.g. 502ft/s, 150m/s, 300kt; a comma-separated list sweeps. Default: the
-    /// file's reference airspeed.
+    /// True airspeed, e.g. 502ft/s, 150m/s, 300kt; a comma-separated list or a range
+    /// START..END:STEP (130ft/s..800ft/s:10ft/s) sweeps. Default: the file's reference.
     #[arg(long, value_name = "V[,V...]")]
     pub speed: Option<String>,
     /// Mach number instead of the airspeed (list allowed).
@@ -135,9 +135,35 @@ fn list(
     dim: Option<Dimension>,
     file: UnitSystem,
 ) -> Result<Vec<f64>, Failure> {
-    text.split(',')
-        .map(|s| quantity(s, what, dim, file))
-        .collect()
+    let mut out = Vec::new();
+    for item in text.split(',') {
+        // START..END:STEP, each with an optional unit, e.g. 130ft/s..800ft/s:10ft/s.
+        if let Some((start, rest)) = item.split_once("..") {
+            let (end, step) = rest.split_once(':').ok_or_else(|| {
+                Failure::input(format!("{what}: a range is START..END:STEP, got `{item}`"))
+            })?;
+            let (a, b, h) = (
+                quantity(start, what, dim, file)?,
+                quantity(end, what, dim, file)?,
+                quantity(step, what, dim, file)?,
+            );
+            if h <= 0.0 || b < a {
+                return Err(Failure::input(format!(
+                    "{what}: `{item}` needs END >= START and a positive STEP"
+                )));
+            }
+            let n = ((b - a) / h + 1e-9).floor() as usize + 1;
+            if n > 1_000_000 {
+                return Err(Failure::input(format!(
+                    "{what}: `{item}` has more than 10^6 points"
+                )));
+            }
+            out.extend((0..n).map(|k| a + k as f64 * h));
+        } else {
+            out.push(quantity(item, what, dim, file)?);
+        }
+    }
+    Ok(out)
 }
 
 /// Load an aircraft file with `--set` overrides, printing its warnings on stderr.

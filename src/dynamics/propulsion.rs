@@ -207,3 +207,87 @@ pub fn power_rate(p3: f64, p1: f64) -> f64 {
     };
     t * (p2 - p3)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn air(rho: f64, v: f64) -> AirData {
+        AirData {
+            airspeed_m_s: v,
+            alpha_rad: 0.0,
+            beta_rad: 0.0,
+            alpha_dot_rad_s: 0.0,
+            p: 0.0,
+            q: 0.0,
+            r: 0.0,
+            mach: 0.3,
+            altitude_m: 0.0,
+            qbar_pa: 0.5 * rho * v * v,
+            density_kg_m3: rho,
+            span_m: 10.0,
+            chord_m: 1.5,
+        }
+    }
+
+    fn law(n: f64, m: f64, tau: Option<f64>) -> Engine {
+        Engine {
+            name: "e".into(),
+            thrust: ThrustModel::Law {
+                max_thrust_n: 1000.0,
+                density_exponent: n,
+                speed_exponent: m,
+                reference_density_kg_m3: 1.2,
+                reference_speed_m_s: 50.0,
+            },
+            throttle: Some(0),
+            position_m: [0.0; 3],
+            angle_rad: 0.0,
+            operating: true,
+            time_constant_s: tau,
+        }
+    }
+
+    #[test]
+    fn thrust_laws() {
+        // T = δT T_max (ρ/ρ_ref)^n (V/V_ref)^m: 0.5 · 1000 · 0.5^0.7 · 2^-1.
+        let (t, d) = law(0.7, -1.0, None)
+            .thrust(&air(0.6, 100.0), &[0.5], None)
+            .unwrap();
+        assert!((t - 500.0 * 0.5f64.powf(0.7) / 2.0).abs() < 1e-9 && d.is_none());
+        // Constant power: T V constant.
+        let e = law(0.0, -1.0, None);
+        let t1 = e.thrust(&air(1.2, 40.0), &[1.0], None).unwrap().0;
+        let t2 = e.thrust(&air(1.2, 80.0), &[1.0], None).unwrap().0;
+        assert!((t1 * 40.0 - t2 * 80.0).abs() < 1e-9);
+        // Inoperative engine: no thrust, but its state still evolves.
+        let mut off = law(0.0, 0.0, Some(2.0));
+        off.operating = false;
+        let (t, d) = off.thrust(&air(1.2, 50.0), &[1.0], Some(0.2)).unwrap();
+        assert_eq!(t, 0.0);
+        assert!((d.unwrap() - 0.4).abs() < 1e-15);
+    }
+
+    #[test]
+    fn first_order_lag() {
+        // ẋ = (δT − x)/τ, thrust from the lagged level x.
+        let e = law(0.0, 0.0, Some(0.5));
+        assert_eq!(e.n_states(), 1);
+        let (t, d) = e.thrust(&air(1.2, 50.0), &[0.8], Some(0.3)).unwrap();
+        assert!((t - 300.0).abs() < 1e-12 && (d.unwrap() - 1.0).abs() < 1e-12);
+        assert_eq!(e.steady_state(0.8), 0.8);
+    }
+
+    #[test]
+    fn stevens_lewis_engine_rules() {
+        // The book's two TGEAR lines nearly meet at 0.77 (50.0038 vs 50.0026 %).
+        assert!((tgear(0.77) - 64.94 * 0.77).abs() < 1e-12);
+        assert!((217.38 * 0.77 - 117.38 - tgear(0.77)).abs() < 2e-3);
+        // Steady power equals the commanded power in each range.
+        for p in [10.0, 49.0, 50.0, 80.0] {
+            assert!(power_rate(p, p).abs() < 1e-12);
+        }
+        // Dry to afterburner goes toward 60 % at RTAU(60 − p3).
+        assert!((power_rate(30.0, 90.0) - rtau(30.0) * 30.0).abs() < 1e-12);
+    }
+}
