@@ -284,6 +284,25 @@ fn resolvent_table_and_faddeev_method() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("Faddeev-LeVerrier"));
+    let (code, csv, _) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--model-name",
+        "lateral",
+        "--resolvent",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    let (header, rows) = csv_rows(&csv);
+    assert_eq!(header, ["model", "row", "column", "power", "value"]);
+    assert_eq!(rows.len(), 16 * 4 + 5);
+    // c44's s² coefficient is d₁ = 2.52 (printed "25.2" in §10.2.2).
+    let c44 = rows
+        .iter()
+        .find(|r| r[1] == "phi" && r[2] == "phi" && r[3] == "2")
+        .unwrap();
+    assert_printed("c44 s^2", c44[4].parse().unwrap(), "2.52", 0.0);
     assert!(
         out.contains("c21 (p, beta)") && out.contains("-22.97 s^2 - 2.639 s"),
         "{out}"

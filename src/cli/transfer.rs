@@ -261,7 +261,11 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         tables[0].extend(transfer::transfer_tables(&set, args.quadratic));
         let resolvent = if args.resolvent {
             let r = faddeev::resolvent(&ss.a);
-            tables[1].push(transfer::resolvent_table(ss, &r));
+            if args.model.format == Format::Csv {
+                tables[1].push(transfer::resolvent_csv(ss, &r));
+            } else {
+                tables[1].push(transfer::resolvent_table(ss, &r));
+            }
             Some(faddeev::ResolventJson {
                 model: ss.name.clone(),
                 states: ss.states.iter().map(|s| s.name.clone()).collect(),

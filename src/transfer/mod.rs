@@ -1201,3 +1201,33 @@ pub fn response_table(r: &time::TimeResponse) -> DataTable {
     }
     t
 }
+
+/// The resolvent in long CSV form: `model,row,column,power,value`, one row per coefficient of
+/// each c_ij(s), then d(s) with `row` = `d` and an empty `column`.
+pub fn resolvent_csv(ss: &StateSpace, r: &faddeev::Resolvent) -> DataTable {
+    let mut t = DataTable::new("", &["model", "row", "column", "power", "value"]);
+    let n = ss.n_states();
+    for i in 0..n {
+        for j in 0..n {
+            for (k, c) in r.entry(i, j).iter().enumerate() {
+                t.rows.push(vec![
+                    ss.name.as_str().into(),
+                    ss.states[i].name.as_str().into(),
+                    ss.states[j].name.as_str().into(),
+                    Value::Number((n - 1 - k) as f64),
+                    Value::Number(*c),
+                ]);
+            }
+        }
+    }
+    for (k, c) in r.d.iter().enumerate() {
+        t.rows.push(vec![
+            ss.name.as_str().into(),
+            "d".into(),
+            Value::Empty,
+            Value::Number((n - k) as f64),
+            Value::Number(*c),
+        ]);
+    }
+    t
+}
