@@ -125,18 +125,24 @@ enum Command {
             near the resonance altitude, everything as JSON (docs/output.md)")]
     Orbital(orbital::OrbitalArgs),
     /// Sweep of the orbital analysis in altitude (figs. 2-3, 5, 10-15), with the omega^2 = 2 and near-resonance altitudes.
-    #[command(name = "orbital-sweep", after_help = "Examples:\n  \
+    #[command(
+        name = "orbital-sweep",
+        after_help = "Examples:\n  \
         phugoid orbital-sweep aircraft/etkin-vehicle.toml --altitude 0..200000:1000 --engine turbojet\n      \
             s, omega^2, K, lines A and B, roots of A, A_TT, A_RR and approximations (59)-(65)\n  \
         phugoid orbital-sweep aircraft/etkin-vehicle.toml --altitude 80000..180000:500 --xu -2 --xr 1 --format csv\n      \
-            one row per altitude, unit-suffixed columns (docs/output.md)")]
+            one row per altitude, unit-suffixed columns (docs/output.md)"
+    )]
     OrbitalSweep(orbital::SweepArgs),
     /// Map of the plane of engine possibilities (X_u, X_r) at one altitude (figs. 4, 6-9).
-    #[command(name = "engine-plane", after_help = "Examples:\n  \
+    #[command(
+        name = "engine-plane",
+        after_help = "Examples:\n  \
         phugoid engine-plane aircraft/etkin-vehicle.toml --altitude 50000 --xu -10..10:0.5 --xr -10..10:0.5\n      \
             character map of the number of right-half-plane roots, lines A and B\n  \
         phugoid engine-plane aircraft/etkin-vehicle.toml --altitude 50000 --xu -5..5:0.01 --xr -1..1:0.002 --format csv\n      \
-            root counts, types, times to double/half and phugoid period at every point")]
+            root counts, types, times to double/half and phugoid period at every point"
+    )]
     EnginePlane(orbital::PlaneArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
