@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::Failure;
 use phugoid::aircraft::ControlRole;
-use phugoid::linear::{self, LinearModels};
+use phugoid::linear;
 use phugoid::report::{self, Format};
 use phugoid::trim::{self, Maneuver, Trim, TrimSpec, Variable};
 use phugoid::units::{Dimension, FOOT, UnitSystem};
@@ -377,25 +377,16 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
         .filter_map(|r| r.as_ref().err().map(ToString::to_string))
         .collect();
     let linear_models = |t: &Trim| -> Result<Vec<linear::StateSpace>, Failure> {
-        let lin =
-            trim::linearize::linearize(model, &t.state, &t.controls).map_err(Failure::analysis)?;
-        let coupling = trim::linearize::coupling(&lin);
-        let full = args.full_model || coupling > 1e-2;
-        if full {
-            return Ok(vec![linear::convert_units(&lin.full, units)]);
-        }
-        if coupling > 1e-9 {
+        let m = trim::linearize::trim_models(model, t, args.full_model, units)
+            .map_err(Failure::analysis)?;
+        if m.models.len() == 2 && m.coupling > 1e-9 {
             eprintln!(
                 "note: the longitudinal and lateral blocks are coupled (largest relative \
-                 coupling {coupling:.1e}, e.g. engine angular momentum); --full-model shows it"
+                 coupling {:.1e}, e.g. engine angular momentum); --full-model shows it",
+                m.coupling
             );
         }
-        let blocks: LinearModels = trim::linearize::blocks(model, &lin);
-        let ab = trim::linearize::to_alpha_beta(&blocks, t.airspeed_m_s, t.alpha_rad);
-        Ok(vec![
-            linear::convert_units(&ab.longitudinal, units),
-            linear::convert_units(&ab.lateral, units),
-        ])
+        Ok(m.models)
     };
     let out = match args.format {
         Format::Table => {

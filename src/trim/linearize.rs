@@ -222,3 +222,42 @@ pub fn to_alpha_beta(models: &LinearModels, airspeed: f64, alpha: f64) -> Linear
         lateral: models.lateral.transformed(&lt, &lt_inv, lat_states),
     }
 }
+
+/// The linear models of a trim, ready for `modes`, `transfer` and output.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrimModels {
+    /// Longitudinal (u, α, q, θ, engine states) and lateral (β, p, r, φ) body-axis models,
+    /// or the single full model.
+    pub models: Vec<StateSpace>,
+    /// Largest relative coupling between the blocks ([`coupling`]).
+    pub coupling: f64,
+    /// Estimated accuracy of the Jacobians ([`Linearization::accuracy`]).
+    pub accuracy: f64,
+}
+
+/// Linearize a trimmed condition and present it: the decoupled blocks in (u, α, q, θ)/(β, p,
+/// r, φ) when they couple by at most 1 % (relative, see [`coupling`]) and `full` is false,
+/// else the full coupled model (turns and pull-ups); units converted to `units`.
+pub fn trim_models(
+    model: &NonlinearModel,
+    trim: &super::Trim,
+    full: bool,
+    units: crate::units::UnitSystem,
+) -> Result<TrimModels, DynamicsError> {
+    let lin = linearize(model, &trim.state, &trim.controls)?;
+    let coupling = coupling(&lin);
+    let models = if full || coupling > 1e-2 {
+        vec![crate::linear::convert_units(&lin.full, units)]
+    } else {
+        let ab = to_alpha_beta(&blocks(model, &lin), trim.airspeed_m_s, trim.alpha_rad);
+        vec![
+            crate::linear::convert_units(&ab.longitudinal, units),
+            crate::linear::convert_units(&ab.lateral, units),
+        ]
+    };
+    Ok(TrimModels {
+        models,
+        coupling,
+        accuracy: lin.accuracy,
+    })
+}
