@@ -269,3 +269,38 @@ fn ranges_sweep() {
     let (code, _, err) = run(&["trim", "aircraft/f16.toml", "--speed", "400..300:10"]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// `--modes` analyses the linearized trim. The A-4 trimmed at its reference speed
+/// (C_L = C_W = 0.2852, not the printed 0.28) has nearly the modes of Durham's linear model
+/// at the printed reference, −1.16938 ± 3.05911j and −0.00672 ± 0.09604j (the same numbers
+/// from nalgebra and faer, shared/reference/rust-dependencies.md): the short period to 1e-3,
+/// the phugoid, which scales with C_W, to 2 %.
+#[test]
+fn modes_of_the_trim() {
+    let (code, csv, err) = run(&[
+        "trim",
+        "aircraft/a4-skyhawk.toml",
+        "--modes",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let names = csv_column(&csv, "name");
+    let sigma: Vec<f64> = csv_column(&csv, "sigma_1_s")
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
+    let omega: Vec<f64> = csv_column(&csv, "omega_d_rad_s")
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
+    let sp = names
+        .iter()
+        .position(|n| n == "short period")
+        .expect("short period");
+    let ph = names.iter().position(|n| n == "phugoid").expect("phugoid");
+    assert!((sigma[sp] + 1.16938).abs() < 1e-3 * 1.17 && (omega[sp] - 3.05911).abs() < 1e-3 * 3.06);
+    assert!(
+        (sigma[ph] + 0.00672).abs() < 0.02 * 0.00672 && (omega[ph] - 0.09604).abs() < 0.02 * 0.096
+    );
+}

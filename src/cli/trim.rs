@@ -76,6 +76,10 @@ pub struct TrimArgs {
     /// Also print the linear model at the trim (numerical linearization).
     #[arg(long)]
     pub linearize: bool,
+    /// Modes of the linearized trim (eigenvalues, frequency, damping, identification), as
+    /// `phugoid modes` prints them.
+    #[arg(long)]
+    pub modes: bool,
     /// With --linearize: the full coupled model instead of the longitudinal/lateral blocks.
     #[arg(long)]
     pub full_model: bool,
@@ -397,12 +401,18 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
                     trim::report::trim_table(t, model, units),
                     trim::report::residual_table(t),
                 ];
-                if args.linearize {
+                if args.linearize || args.modes {
                     for ss in linear_models(t)? {
-                        tables.extend(report::state_space_tables(
-                            &ss,
-                            "at trim, body axes (numerical linearization)",
-                        ));
+                        if args.linearize {
+                            tables.extend(report::state_space_tables(
+                                &ss,
+                                "at trim, body axes (numerical linearization)",
+                            ));
+                        }
+                        if args.modes {
+                            let a = phugoid::modes::analyze(&ss).map_err(Failure::analysis)?;
+                            tables.push(phugoid::modes::modes_table(&a));
+                        }
                     }
                 }
                 out.push_str(&report::render_tables(&tables));
@@ -411,7 +421,24 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
             out
         }
         Format::Csv => {
-            if args.linearize {
+            if args.modes {
+                // One flat modes table: every model of every trim.
+                let mut flat: Option<phugoid::report::DataTable> = None;
+                for t in results.iter().flatten() {
+                    for ss in linear_models(t)? {
+                        let a = phugoid::modes::analyze(&ss).map_err(Failure::analysis)?;
+                        let table = phugoid::modes::modes_table(&a);
+                        match &mut flat {
+                            None => flat = Some(table),
+                            Some(f) => f.rows.extend(table.rows),
+                        }
+                    }
+                }
+                match flat {
+                    Some(f) => report::render_csv(&f).map_err(Failure::analysis)?,
+                    None => String::new(),
+                }
+            } else if args.linearize {
                 let mut models = Vec::new();
                 for t in results.iter().flatten() {
                     models.extend(linear_models(t)?);
