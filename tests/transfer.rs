@@ -882,6 +882,18 @@ fn time_responses_by_zero_order_hold() {
     )
     .unwrap();
     assert_eq!(step.t.len(), 301);
+    // A step longer than the duration gives the single sample at t = 0, no panic.
+    let short = time::time_response(
+        &ss,
+        &[0],
+        &y,
+        &time::Excitation::Step(1.0),
+        0.01,
+        0.05,
+        &[None],
+    )
+    .unwrap();
+    assert_eq!((short.t.len(), short.y[0][0]), (1, 0.0));
     for (t, yk) in step.t.iter().zip(&step.y) {
         assert!(
             (yk[0] - 1.5 * (1.0 - (-2.0 * t).exp())).abs() < 1e-13,

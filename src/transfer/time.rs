@@ -185,7 +185,10 @@ pub fn time_response(
             (t, u)
         }
     };
-    let h = t[1] - t[0];
+    let h = match excitation {
+        Excitation::Samples { t, .. } => t[1] - t[0],
+        _ => dt,
+    };
     let b_sel = DMatrix::from_fn(n, inputs.len(), |i, j| ss.b[(i, inputs[j])]);
     let (phi, gamma) = discretize(&ss.a, &b_sel, h);
     let mut warnings = Vec::new();
