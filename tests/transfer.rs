@@ -1026,3 +1026,36 @@ fn identically_zero_channel_and_bad_models() {
         panic!()
     };
 }
+
+#[test]
+fn derived_outputs_do_not_depend_on_the_unit_system() {
+    // n_z is in g's and γ in rad: the same in SI and imperial; ḣ scales by the foot.
+    let ac = load("aircraft/a4-skyhawk.toml");
+    let mut dc = Vec::new();
+    for units in [
+        phugoid::units::UnitSystem::Imperial,
+        phugoid::units::UnitSystem::Si,
+    ] {
+        let opts = ModelOptions {
+            units: Some(units),
+            ..ModelOptions::default()
+        };
+        let ss = linear::prepare_models(&ac, &opts).unwrap().models.remove(0);
+        let ctx = transfer::output_context(&ac, units, None, None);
+        let outs: Vec<_> = ["nz", "gamma", "hdot"]
+            .iter()
+            .map(|n| transfer::output(&ss, n, &ctx).unwrap())
+            .collect();
+        let set = transfer::transfer_functions(&ss, &[1], &outs, &Options::default()).unwrap();
+        let w = 2.0;
+        dc.push((
+            freq::evaluate(&set.functions[0], w),
+            set.functions[1].dc_gain.unwrap(),
+            set.functions[2].dc_gain.unwrap(),
+        ));
+    }
+    let (imp, si) = (dc[0], dc[1]);
+    assert!((imp.0 - si.0).norm() < 1e-10 * si.0.norm(), "nz at 2 rad/s");
+    assert!((imp.1 - si.1).abs() < 1e-10 * si.1.abs(), "gamma");
+    assert!((imp.2 * 0.3048 - si.2).abs() < 1e-10 * si.2.abs(), "hdot");
+}
