@@ -159,10 +159,13 @@ fn every_bundled_aircraft_linearizes() {
         }
         let p = path.to_string_lossy().into_owned();
         if p.ends_with("f16.toml") {
-            // A nonlinear model only: linearize says how to get a linear model (trim first).
+            // A nonlinear model with no reference speed: linearize asks where to trim it.
             let (code, out, err) = run(&["linearize", &p]);
             assert_eq!(code, 2, "{err}");
-            assert!(out.is_empty() && err.contains("phugoid trim"), "{err}");
+            assert!(
+                out.is_empty() && err.contains("--speed") && err.contains("phugoid trim"),
+                "{err}"
+            );
             continue;
         }
         for format in ["table", "csv", "json"] {
@@ -171,4 +174,55 @@ fn every_bundled_aircraft_linearizes() {
             assert!(!out.is_empty());
         }
     }
+}
+
+/// A file with only a nonlinear model is trimmed in level flight and linearized first.
+#[test]
+fn nonlinear_only_file_is_trimmed_before_the_analysis() {
+    let (code, out, err) = run(&[
+        "linearize",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("note: trimmed in steady level flight at V = 153.01 m/s"),
+        "{err}"
+    );
+    assert!(out.contains("longitudinal,A,alpha,rad,"), "{out}");
+    let (code, out, _) = run(&[
+        "modes",
+        "aircraft/f16.toml",
+        "--speed",
+        "502ft/s",
+        "--altitude",
+        "0ft",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("Dutch roll") && out.contains("(nonlinear model, trimmed and linearized)"),
+        "{out}"
+    );
+    // A trim that cannot be found is an analysis failure (exit 1), with the reason.
+    let (code, _, err) = run(&["modes", "aircraft/f16.toml", "--speed", "60ft/s"]);
+    assert_eq!(code, 1, "{err}");
+    // A bad unit is a usage error.
+    let (code, _, err) = run(&["modes", "aircraft/f16.toml", "--speed", "502furlongs"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("unknown unit"), "{err}");
+    // On a derivative file the trim point does not apply, and says so.
+    let (code, _, err) = run(&[
+        "linearize",
+        "aircraft/a4-skyhawk.toml",
+        "--speed",
+        "400ft/s",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        err.contains("--speed and --altitude choose the trim of a nonlinear-only model"),
+        "{err}"
+    );
 }

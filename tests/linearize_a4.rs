@@ -249,7 +249,7 @@ fn body_axes_are_a_similarity_transform_with_the_body_kinematics() {
         axes,
         states,
         form: Form::Dimensional,
-        units: None,
+        ..Default::default()
     };
     let stab = models(&ac, opts(Axes::Stability, StateSet::Velocity));
     let body = models(&ac, opts(Axes::Body, StateSet::Velocity));

@@ -148,8 +148,11 @@ fn a4_ground_attack() -> (quality::FlightData, quality::Assessment) {
         },
         speed_range: None,
         airspeed_m_s: None,
+        trim: Default::default(),
     };
-    quality::evaluate(&ac, &req).unwrap()
+    quality::evaluate(&ac, &req)
+        .map(|e| (e.data, e.assessment))
+        .unwrap()
 }
 
 #[test]
@@ -194,8 +197,11 @@ fn flying_qualities_chart_says_why_a_point_is_missing() {
         },
         speed_range: None,
         airspeed_m_s: None,
+        trim: Default::default(),
     };
-    let (data, a) = quality::evaluate(&ac, &req).unwrap();
+    let (data, a) = quality::evaluate(&ac, &req)
+        .map(|e| (e.data, e.assessment))
+        .unwrap();
     let t = texts(&plot::flying_qualities_figure("M2-F2", &data, &a).unwrap());
     has(&t, "M2-F2: no point (");
     has(&t, "Category B");

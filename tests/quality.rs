@@ -31,8 +31,10 @@ fn evaluate(file: &str, m: Mission) -> (FlightData, Assessment) {
             mission: m,
             speed_range: None,
             airspeed_m_s: None,
+            trim: Default::default(),
         },
     )
+    .map(|e| (e.data, e.assessment))
     .unwrap()
 }
 
@@ -296,8 +298,11 @@ fn relaxed_stability_real_roots_are_judged_not_hidden() {
         mission: mission(Class::IV, Category::A, Some(FlightPhase::Ga)),
         speed_range: None,
         airspeed_m_s: Some(502.0 * 0.3048),
+        trim: Default::default(),
     };
-    let (data, a) = quality::evaluate(&ac, &req).unwrap();
+    let (data, a) = quality::evaluate(&ac, &req)
+        .map(|e| (e.data, e.assessment))
+        .unwrap();
     assert!(
         matches!(data.short_period, Ok(ModeData::Real { .. })),
         "{:?}",

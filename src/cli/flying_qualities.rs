@@ -3,7 +3,7 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::{Failure, load_aircraft};
+use super::{Failure, TrimPointArgs, load_aircraft};
 use phugoid::quality::{
     self, Assessment, Category, Class, FlightData, FlightPhase, Level, Mission, Request,
     SpeedRange, Standard,
@@ -39,6 +39,8 @@ pub struct FlyingQualitiesArgs {
     /// True airspeed for state-space files (needed for n/α), in the file's units (ft/s or m/s).
     #[arg(long)]
     pub airspeed: Option<f64>,
+    #[command(flatten)]
+    pub trim: TrimPointArgs,
     /// Exit with code 1 if any criterion is worse than this Level (for CI scripts).
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
     pub require_level: Option<u8>,
@@ -78,8 +80,13 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         },
         speed_range: args.speed_range,
         airspeed_m_s,
+        trim: args.trim.point(aircraft.units)?,
     };
-    let (data, assessment) = quality::evaluate(&aircraft, &request).map_err(Failure::analysis)?;
+    let evaluation = quality::evaluate(&aircraft, &request).map_err(Failure::from_linearize)?;
+    for n in &evaluation.notes {
+        eprintln!("note: {n}");
+    }
+    let (data, assessment) = (evaluation.data, evaluation.assessment);
     if let Some(path) = &args.plot {
         let svg = phugoid::plot::flying_qualities_figure(&aircraft.name, &data, &assessment)
             .map_err(Failure::analysis)?;

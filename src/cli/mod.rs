@@ -183,10 +183,88 @@ pub struct ModelArgs {
     /// Output units for lengths and speeds; default: the aircraft file's unit system.
     #[arg(long, value_enum)]
     pub units: Option<UnitSystem>,
+    #[command(flatten)]
+    pub trim: TrimPointArgs,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
 }
+
+/// For files that hold only a nonlinear model: where to trim (steady level flight) and
+/// linearize before the analysis. For other trims, use `phugoid trim FILE --linearize`.
+#[derive(Args)]
+pub struct TrimPointArgs {
+    /// Nonlinear models: trim airspeed, with a unit (502ft/s, 150m/s, 300kt); default: the
+    /// file's reference airspeed.
+    #[arg(long)]
+    pub speed: Option<String>,
+    /// Nonlinear models: trim altitude, with a unit (10000ft, 3km); default: the file's
+    /// reference altitude.
+    #[arg(long)]
+    pub altitude: Option<String>,
+}
+
+impl TrimPointArgs {
+    /// The trim point in SI; bare numbers are in the file's units.
+    pub fn point(&self, file_units: UnitSystem) -> Result<linear::TrimPoint, Failure> {
+        Ok(linear::TrimPoint {
+            airspeed_m_s: self
+                .speed
+                .as_deref()
+                .map(|s| quantity(s, "--speed", Some(Dimension::Speed), file_units))
+                .transpose()?,
+            altitude_m: self
+                .altitude
+                .as_deref()
+                .map(|s| quantity(s, "--altitude", Some(Dimension::Length), file_units))
+                .transpose()?,
+        })
+    }
+}
+
+/// A value with an optional unit suffix, converted to SI (angles to rad; `dim = None` means
+/// an angle, bare numbers in degrees). Bare lengths and speeds are in the file's units.
+pub fn quantity(
+    text: &str,
+    what: &str,
+    dim: Option<Dimension>,
+    file: UnitSystem,
+) -> Result<f64, Failure> {
+    let t = text.trim();
+    let split = t
+        .find(|c: char| {
+            !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')
+        })
+        .unwrap_or(t.len());
+    // "1e3ft" parses; a unit starting with e (none here) would not.
+    let (num, unit) = t.split_at(split);
+    let v: f64 = num
+        .parse()
+        .map_err(|_| Failure::input(format!("{what}: `{text}` is not a number with a unit")))?;
+    if !v.is_finite() {
+        return Err(Failure::input(format!("{what}: `{text}` is not finite")));
+    }
+    let factor = match (dim, unit.trim()) {
+        (None, "" | "deg" | "deg/s") => std::f64::consts::PI / 180.0,
+        (None, "rad" | "rad/s") => 1.0,
+        (Some(d), "") => file.to_si(d),
+        (Some(Dimension::Length), "ft") => phugoid::units::FOOT,
+        (Some(Dimension::Length), "m") => 1.0,
+        (Some(Dimension::Length), "km") => 1000.0,
+        (Some(Dimension::Speed), "ft/s" | "fps") => phugoid::units::FOOT,
+        (Some(Dimension::Speed), "m/s") => 1.0,
+        (Some(Dimension::Speed), "kt" | "kn" | "kts") => 1852.0 / 3600.0,
+        (Some(Dimension::Speed), "km/h") => 1.0 / 3.6,
+        (_, u) => {
+            return Err(Failure::input(format!(
+                "{what}: unknown unit `{u}` in `{text}` (use deg, rad, deg/s, rad/s, ft, m, km, \
+                 ft/s, m/s, kt, km/h)"
+            )));
+        }
+    };
+    Ok(v * factor)
+}
+
 /// An error reported at the CLI edge, with its exit code.
 pub struct Failure {
     pub code: i32,
@@ -204,6 +282,13 @@ impl Failure {
         Failure {
             code: EXIT_ANALYSIS,
             message: e.to_string(),
+        }
+    }
+    /// Missing user input is a usage error; anything else an analysis failure.
+    pub fn from_linearize(e: linear::LinearizeError) -> Self {
+        match e {
+            linear::LinearizeError::MissingInput(_) => Failure::input(e),
+            _ => Failure::analysis(e),
         }
     }
 }
@@ -265,12 +350,12 @@ pub fn prepared_models(
         axes: args.axes,
         form,
         units: args.units,
+        trim: args.trim.point(aircraft.units)?,
     };
-    let prepared = linear::prepare_models(aircraft, &opts).map_err(Failure::analysis)?;
-    if prepared.models.is_empty() && aircraft.nonlinear.is_some() {
+    let prepared = linear::prepare_models(aircraft, &opts).map_err(Failure::from_linearize)?;
+    if prepared.models.is_empty() {
         return Err(Failure::input(format!(
-            "{} is a nonlinear model with no linear model of its own: trim it and linearize \
-             the trim with `phugoid trim FILE --linearize` (see `phugoid trim --help`)",
+            "{}: the file defines no model",
             aircraft.name
         )));
     }
@@ -283,6 +368,12 @@ pub fn prepared_models(
 /// One-line description of the flight condition, in the output units.
 pub fn flight_condition_line(aircraft: &Aircraft, units: UnitSystem) -> String {
     match &aircraft.model {
+        Model::StateSpace(m) if m.is_empty() => {
+            format!(
+                "{} (nonlinear model, trimmed and linearized)",
+                aircraft.name
+            )
+        }
         Model::StateSpace(_) => format!("{} (state-space model as given)", aircraft.name),
         Model::Derivatives(ac) => {
             let r = &ac.reference;

@@ -5,12 +5,12 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::Failure;
+use super::{Failure, quantity};
 use phugoid::aircraft::ControlRole;
 use phugoid::linear;
 use phugoid::report::{self, Format};
 use phugoid::trim::{self, Maneuver, Trim, TrimSpec, Variable};
-use phugoid::units::{Dimension, FOOT, UnitSystem};
+use phugoid::units::{Dimension, UnitSystem};
 
 #[derive(Args)]
 pub struct TrimArgs {
@@ -89,48 +89,6 @@ pub struct TrimArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
-}
-
-/// A value with an optional unit suffix, converted to SI (rad for angles).
-fn quantity(
-    text: &str,
-    what: &str,
-    dim: Option<Dimension>,
-    file: UnitSystem,
-) -> Result<f64, Failure> {
-    let t = text.trim();
-    let split = t
-        .find(|c: char| {
-            !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')
-        })
-        .unwrap_or(t.len());
-    // "1e3ft" parses; a unit starting with e (none here) would not.
-    let (num, unit) = t.split_at(split);
-    let v: f64 = num
-        .parse()
-        .map_err(|_| Failure::input(format!("{what}: `{text}` is not a number with a unit")))?;
-    if !v.is_finite() {
-        return Err(Failure::input(format!("{what}: `{text}` is not finite")));
-    }
-    let factor = match (dim, unit.trim()) {
-        (None, "" | "deg" | "deg/s") => std::f64::consts::PI / 180.0,
-        (None, "rad" | "rad/s") => 1.0,
-        (Some(d), "") => file.to_si(d),
-        (Some(Dimension::Length), "ft") => FOOT,
-        (Some(Dimension::Length), "m") => 1.0,
-        (Some(Dimension::Length), "km") => 1000.0,
-        (Some(Dimension::Speed), "ft/s" | "fps") => FOOT,
-        (Some(Dimension::Speed), "m/s") => 1.0,
-        (Some(Dimension::Speed), "kt" | "kn" | "kts") => 1852.0 / 3600.0,
-        (Some(Dimension::Speed), "km/h") => 1.0 / 3.6,
-        (_, u) => {
-            return Err(Failure::input(format!(
-                "{what}: unknown unit `{u}` in `{text}` (use deg, rad, deg/s, rad/s, ft, m, km, \
-                 ft/s, m/s, kt, km/h)"
-            )));
-        }
-    };
-    Ok(v * factor)
 }
 
 fn list(

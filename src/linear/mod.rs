@@ -180,13 +180,30 @@ pub enum Form {
 }
 
 /// How to present the linear models of an aircraft.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelOptions {
     pub states: StateSet,
     pub axes: crate::aircraft::Axes,
     pub form: Form,
     /// Output unit system; `None` keeps the aircraft file's.
     pub units: Option<crate::units::UnitSystem>,
+    /// Where to trim a file that holds only a nonlinear model (default: its reference).
+    pub trim: TrimPoint,
+}
+
+/// Steady level flight condition at which a nonlinear-only model is trimmed and linearized.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TrimPoint {
+    /// True airspeed (m/s); default: the model's reference.
+    pub airspeed_m_s: Option<f64>,
+    /// Altitude (m); default: the model's reference, else sea level.
+    pub altitude_m: Option<f64>,
+}
+
+impl TrimPoint {
+    fn is_set(&self) -> bool {
+        self.airspeed_m_s.is_some() || self.altitude_m.is_some()
+    }
 }
 
 impl Default for ModelOptions {
@@ -196,6 +213,7 @@ impl Default for ModelOptions {
             axes: crate::aircraft::Axes::Stability,
             form: Form::Dimensional,
             units: None,
+            trim: TrimPoint::default(),
         }
     }
 }
@@ -206,6 +224,8 @@ pub struct PreparedModels {
     pub models: Vec<StateSpace>,
     /// Options that were ignored or adjusted, for the user's information.
     pub notes: Vec<String>,
+    /// True airspeed of the flight condition (m/s), when the file defines one.
+    pub airspeed_m_s: Option<f64>,
 }
 
 /// The linear models of an aircraft as requested: linearized (derivative models) or as
@@ -217,7 +237,31 @@ pub fn prepare_models(
     use crate::aircraft::{Axes, Model};
     let units = opts.units.unwrap_or(aircraft.units);
     let mut notes = Vec::new();
+    let mut airspeed_m_s = None;
+    let nonlinear_only = matches!(&aircraft.model, Model::StateSpace(m) if m.is_empty());
+    if opts.trim.is_set() && !nonlinear_only {
+        notes.push(
+            "--speed and --altitude choose the trim of a nonlinear-only model; this file's \
+             linear models are used as they are"
+                .to_string(),
+        );
+    }
     let models = match &aircraft.model {
+        Model::StateSpace(_) if nonlinear_only && aircraft.nonlinear.is_some() => {
+            let Some(model) = aircraft.nonlinear.as_ref() else {
+                unreachable!("checked by the match guard")
+            };
+            let (trim, models) = trim_and_linearize(model, &opts.trim, units)?;
+            notes.push(format!(
+                "trimmed in steady level flight at V = {:.2} m/s, h = {:.0} m \
+                 (alpha = {:.3} deg; numerical linearization, body axes)",
+                trim.airspeed_m_s,
+                trim.altitude_m,
+                trim.alpha_rad.to_degrees()
+            ));
+            airspeed_m_s = Some(trim.airspeed_m_s);
+            models
+        }
         Model::StateSpace(models) => {
             if opts.axes != Axes::Stability
                 || opts.form != Form::Dimensional
@@ -233,6 +277,7 @@ pub fn prepare_models(
         }
         Model::Derivatives(ac) => {
             let r = &ac.reference;
+            airspeed_m_s = Some(r.airspeed_m_s);
             let models = match opts.form {
                 Form::Nondimensional => {
                     if opts.axes == Axes::Body {
@@ -279,5 +324,38 @@ pub fn prepare_models(
             ]
         }
     };
-    Ok(PreparedModels { models, notes })
+    Ok(PreparedModels {
+        models,
+        notes,
+        airspeed_m_s,
+    })
+}
+
+/// Trim a nonlinear model in steady level flight (at the requested or the model's reference
+/// airspeed and altitude) and linearize it numerically.
+fn trim_and_linearize(
+    model: &crate::dynamics::NonlinearModel,
+    point: &TrimPoint,
+    units: crate::units::UnitSystem,
+) -> Result<(crate::trim::Trim, Vec<StateSpace>), LinearizeError> {
+    let reference = model.reference.as_ref();
+    let airspeed = point
+        .airspeed_m_s
+        .or(reference.map(|r| r.airspeed_m_s))
+        .ok_or_else(|| {
+            LinearizeError::MissingInput(
+                "the nonlinear model has no reference airspeed: give --speed (e.g. 502ft/s), \
+                 or use `phugoid trim` for turns, climbs and other flight conditions"
+                    .to_string(),
+            )
+        })?;
+    let altitude = point
+        .altitude_m
+        .or(reference.map(|r| r.altitude_m))
+        .unwrap_or(0.0);
+    let spec = crate::trim::TrimSpec::level(airspeed, altitude);
+    let trim = crate::trim::trim(model, &spec).map_err(|e| LinearizeError::Trim(e.to_string()))?;
+    let lin = crate::trim::linearize::trim_models(model, &trim, false, units)
+        .map_err(|e| LinearizeError::Trim(format!("linearization at the trim: {e}")))?;
+    Ok((trim, lin.models))
 }

@@ -815,21 +815,25 @@ pub struct Request {
     pub speed_range: Option<SpeedRange>,
     /// True airspeed (m/s) for state-space files (derivative models carry their own).
     pub airspeed_m_s: Option<f64>,
+    /// Where to trim a file that holds only a nonlinear model.
+    pub trim: crate::linear::TrimPoint,
 }
 
 /// Linearize (or take as given) an aircraft's models, measure them and assess them.
 pub fn evaluate(
     aircraft: &crate::aircraft::Aircraft,
     request: &Request,
-) -> Result<(FlightData, Assessment), crate::linear::LinearizeError> {
+) -> Result<Evaluation, crate::linear::LinearizeError> {
     use crate::aircraft::{ControlRole, Model};
     let opts = crate::linear::ModelOptions {
         units: Some(crate::units::UnitSystem::Si),
+        trim: request.trim,
         ..Default::default()
     };
-    let models = crate::linear::prepare_models(aircraft, &opts)?.models;
+    let prepared = crate::linear::prepare_models(aircraft, &opts)?;
+    let models = prepared.models;
     let mut extract_opts = ExtractOptions {
-        airspeed_m_s: request.airspeed_m_s,
+        airspeed_m_s: prepared.airspeed_m_s.or(request.airspeed_m_s),
         n_alpha_approx: None,
         roll_deflection_rad: None,
         speed_range: request.speed_range,
@@ -838,7 +842,6 @@ pub fn evaluate(
     };
     if let Model::Derivatives(ac) = &aircraft.model {
         let dd = crate::linear::dimensional_derivatives(ac);
-        extract_opts.airspeed_m_s = Some(ac.reference.airspeed_m_s);
         // Durham ch. 12: n/α ≈ q̄ S C_Lα / W.
         extract_opts.n_alpha_approx = Some(
             dd.qbar * ac.geometry.wing_area_m2 * ac.derivatives.cl_alpha
@@ -852,7 +855,21 @@ pub fn evaluate(
     }
     let data = extract(&models, &extract_opts);
     let assessment = assess(&data, &request.mission);
-    Ok((data, assessment))
+    Ok(Evaluation {
+        data,
+        assessment,
+        notes: prepared.notes,
+    })
+}
+
+/// The result of [`evaluate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// What was measured on the models.
+    pub data: FlightData,
+    pub assessment: Assessment,
+    /// How the models were obtained (e.g. the trim condition of a nonlinear model).
+    pub notes: Vec<String>,
 }
 
 /// Column names of [`assessment_table`] (docs/output.md).
