@@ -515,37 +515,20 @@ impl<'a> Context<'a> {
         })
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn derivative_aircraft(
+    /// `[mass]` converted to SI and checked: mass or weight (W/g with the model's gravity),
+    /// positive moments of inertia, I_xx I_zz > I_xz², and the rigid-body triangle inequality.
+    fn mass_properties(
         &self,
         units: UnitSystem,
-        axes: Axes,
-        mass: Option<schema::MassSchema>,
-        geometry: Option<schema::GeometrySchema>,
-        reference: Option<schema::ReferenceSchema>,
-        derivatives: Option<schema::DerivativesSchema>,
-        propulsion: Option<schema::PropulsionSchema>,
-        controls: Option<schema::ControlsSchema>,
-        warnings: &mut Vec<String>,
-    ) -> Checked<DerivativeAircraft> {
-        let missing = |table: &str| {
-            self.error(
-                key_span_of(self.doc.get_ref(), &["derivatives"]),
-                format!("a derivative model needs a [{table}] table"),
-            )
-        };
-        let m = mass.ok_or_else(|| missing("mass"))?;
-        let g = geometry.ok_or_else(|| missing("geometry"))?;
-        let r = reference.ok_or_else(|| missing("reference"))?;
-        let d = derivatives.ok_or_else(|| missing("derivatives"))?;
-
-        // Mass properties.
+        m: &schema::MassSchema,
+        gravity: f64,
+    ) -> Checked<MassProperties> {
         let mass_kg = match (m.weight, m.mass) {
             (Some(w), None) => {
                 units.value_to_si(
                     self.positive(&["mass", "weight"], w, "weight")?,
                     Dimension::Force,
-                ) / G0
+                ) / gravity
             }
             (None, Some(mm)) => units.value_to_si(
                 self.positive(&["mass", "mass"], mm, "mass")?,
@@ -604,6 +587,44 @@ impl<'a> Context<'a> {
                 ));
             }
         }
+
+        Ok(MassProperties {
+            mass_kg,
+            ixx_kg_m2: ixx,
+            iyy_kg_m2: iyy,
+            izz_kg_m2: izz,
+            ixz_kg_m2: ixz,
+            ixy_kg_m2: ixy,
+            iyz_kg_m2: iyz,
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn derivative_aircraft(
+        &self,
+        units: UnitSystem,
+        axes: Axes,
+        mass: Option<schema::MassSchema>,
+        geometry: Option<schema::GeometrySchema>,
+        reference: Option<schema::ReferenceSchema>,
+        derivatives: Option<schema::DerivativesSchema>,
+        propulsion: Option<schema::PropulsionSchema>,
+        controls: Option<schema::ControlsSchema>,
+        warnings: &mut Vec<String>,
+    ) -> Checked<DerivativeAircraft> {
+        let missing = |table: &str| {
+            self.error(
+                key_span_of(self.doc.get_ref(), &["derivatives"]),
+                format!("a derivative model needs a [{table}] table"),
+            )
+        };
+        let m = mass.ok_or_else(|| missing("mass"))?;
+        let g = geometry.ok_or_else(|| missing("geometry"))?;
+        let r = reference.ok_or_else(|| missing("reference"))?;
+        let d = derivatives.ok_or_else(|| missing("derivatives"))?;
+
+        let mp = self.mass_properties(units, &m, G0)?;
+        let (mass_kg, ixx, izz, ixz) = (mp.mass_kg, mp.ixx_kg_m2, mp.izz_kg_m2, mp.ixz_kg_m2);
 
         // Geometry.
         let len = |key: &str, v: f64, what: &str| -> Checked<f64> {
@@ -864,13 +885,10 @@ impl<'a> Context<'a> {
 
         Ok(DerivativeAircraft {
             mass: MassProperties {
-                mass_kg,
                 ixx_kg_m2: ixx,
-                iyy_kg_m2: iyy,
                 izz_kg_m2: izz,
                 ixz_kg_m2: ixz,
-                ixy_kg_m2: ixy,
-                iyz_kg_m2: iyz,
+                ..mp
             },
             geometry: Geometry {
                 wing_area_m2,

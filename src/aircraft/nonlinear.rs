@@ -187,7 +187,7 @@ impl Context<'_> {
             ),
             None => G0,
         };
-        let (mass_kg, ixx, iyy, izz, ixz) = self.mass_properties(units, m, gravity)?;
+        let (mass_kg, ixx, iyy, izz, ixz) = self.nonlinear_mass(units, m, gravity)?;
         let atmosphere = match nl.atmosphere.as_deref() {
             None | Some("ussa1976") => AtmosphereModel::Ussa1976,
             Some("stevens-lewis") => AtmosphereModel::StevensLewis,
@@ -614,57 +614,26 @@ impl Context<'_> {
         })
     }
 
-    fn mass_properties(
+    fn nonlinear_mass(
         &self,
         units: UnitSystem,
         m: &super::schema::MassSchema,
         gravity: f64,
     ) -> Checked<(f64, f64, f64, f64, f64)> {
-        let mass_kg = match (m.weight, m.mass) {
-            (Some(w), None) => {
-                units.value_to_si(
-                    self.positive(&["mass", "weight"], w, "weight")?,
-                    Dimension::Force,
-                ) / gravity
-            }
-            (None, Some(mm)) => units.value_to_si(
-                self.positive(&["mass", "mass"], mm, "mass")?,
-                Dimension::Mass,
-            ),
-            (Some(_), Some(_)) => {
-                return Err(self.error_at(
-                    &["mass", "mass"],
-                    "give either `mass.weight` or `mass.mass`, not both",
-                ));
-            }
-            (None, None) => {
-                return Err(self.error(
-                    super::key_span_of(self.doc.get_ref(), &["mass"]),
-                    "missing required key `weight` (or `mass`) in [mass]",
-                ));
-            }
-        };
-        let i = |key: &str, v: f64| -> Checked<f64> {
-            Ok(units.value_to_si(
-                self.positive(&["mass", key], v, "moment of inertia")?,
-                Dimension::Inertia,
-            ))
-        };
-        let (ixx, iyy, izz) = (i("ixx", m.ixx)?, i("iyy", m.iyy)?, i("izz", m.izz)?);
-        let ixz = units.value_to_si(self.finite(&["mass", "ixz"], m.ixz)?, Dimension::Inertia);
-        if ixx * izz <= ixz * ixz {
-            return Err(self.error_at(
-                &["mass", "ixz"],
-                "non-physical inertia: Ixx·Izz must exceed Ixz²",
-            ));
-        }
+        let mp = self.mass_properties(units, m, gravity)?;
         if m.ixy != 0.0 || m.iyz != 0.0 {
             return Err(self.error_at(
                 &["mass", "ixy"],
                 "the nonlinear model assumes a plane of symmetry: ixy and iyz must be 0",
             ));
         }
-        Ok((mass_kg, ixx, iyy, izz, ixz))
+        Ok((
+            mp.mass_kg,
+            mp.ixx_kg_m2,
+            mp.iyy_kg_m2,
+            mp.izz_kg_m2,
+            mp.ixz_kg_m2,
+        ))
     }
 }
 
