@@ -52,6 +52,79 @@ impl<T, E: std::fmt::Display> Rendered<T> for Result<T, E> {
     }
 }
 
+/// Axis ranges of a complex-plane chart showing `points` (re, im): the real range padded,
+/// the imaginary range symmetric about the real axis with head-room above the highest point
+/// for a legend of `legend_px` pixels in a plot area about `plot_px` high.
+pub(crate) fn plane_ranges(
+    points: impl Iterator<Item = (f64, f64)> + Clone,
+    legend_px: usize,
+    plot_px: f64,
+) -> ((f64, f64), f64) {
+    let (mut x0, mut x1) = points
+        .clone()
+        .fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+    if x1 - x0 <= 0.0 {
+        (x0, x1) = (-1.0, 1.0);
+    }
+    let (x0, x1) = padded(x0, x1, 0.12);
+    let ymax = points.fold(0.0f64, |m, p| m.max(p.1.abs()));
+    let legend = (legend_px as f64 / plot_px).min(0.4);
+    let ymax = if ymax > 0.0 {
+        ymax / (2.0 * (0.47 - legend))
+    } else {
+        0.5 * (x1 - x0)
+    };
+    ((x0, x1), ymax)
+}
+
+/// A complex-plane chart (pole maps, pole–zero maps): caption, labelled axes with the
+/// model's time unit, grid, and the real and imaginary axes drawn.
+pub(crate) fn complex_plane<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, plotters::coord::Shift>,
+    caption: String,
+    (x0, x1): (f64, f64),
+    ymax: f64,
+    (x_desc, y_desc): (String, String),
+) -> Result<
+    ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    PlotError,
+>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, TITLE_SIZE))
+        .margin(14)
+        .x_label_area_size(46)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, -ymax..ymax)
+        .rendered()?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .axis_desc_style((FONT, LABEL_SIZE))
+        .label_style((FONT, TICK_SIZE))
+        .x_label_formatter(&|v| modes::tick(*v))
+        .y_label_formatter(&|v| modes::tick(*v))
+        .bold_line_style(BLACK.mix(0.12))
+        .light_line_style(BLACK.mix(0.04))
+        .draw()
+        .rendered()?;
+    let axis = BLACK.mix(0.5);
+    chart
+        .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], axis))
+        .rendered()?;
+    chart
+        .draw_series(LineSeries::new([(0.0, -ymax), (0.0, ymax)], axis))
+        .rendered()?;
+    Ok(chart)
+}
+
 /// Font family of every text element.
 pub(crate) const FONT: &str = "sans-serif";
 /// Size of panel titles (px).

@@ -178,54 +178,28 @@ where
         .iter()
         .flat_map(|m| m.roots.iter().filter_map(|&k| a.eigenvalues.get(k)))
         .collect();
-    let re = roots.iter().map(|r| r.re);
-    let (mut x0, mut x1) = re.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    let ymax = roots.iter().fold(0.0f64, |m, r| m.max(r.im.abs()));
-    if x1 - x0 <= 0.0 {
-        (x0, x1) = (-1.0, 1.0);
-    }
-    let (x0, x1) = padded(x0, x1, 0.12);
-    // Head-room above the highest pole for the legend (about 20 px per mode in a
-    // plot area of about 360 px), keeping the axis symmetric about the real axis.
-    let legend = ((20 * shown.len() + 36) as f64 / 360.0).min(0.4);
-    let ymax = if ymax > 0.0 {
-        ymax / (2.0 * (0.47 - legend))
-    } else {
-        0.5 * (x1 - x0)
-    };
+    // Head-room above the highest pole for the legend: about 20 px per mode in a plot area
+    // of about 360 px.
+    let (x, ymax) = super::plane_ranges(
+        roots.iter().map(|r| (r.re, r.im)),
+        20 * shown.len() + 36,
+        360.0,
+    );
     let unit = &a.time_unit;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            match zoom {
-                None => format!("{} model: poles (eigenvalues)", a.model),
-                Some(_) => format!("{} model: slow poles (zoom near the origin)", a.model),
-            },
-            (FONT, TITLE_SIZE),
-        )
-        .margin(14)
-        .x_label_area_size(46)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, -ymax..ymax)
-        .rendered()?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("real part σ (1/{unit})"))
-        .y_desc(format!("imaginary part ω_d (rad/{unit})"))
-        .axis_desc_style((FONT, LABEL_SIZE))
-        .label_style((FONT, TICK_SIZE))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .bold_line_style(BLACK.mix(0.12))
-        .light_line_style(BLACK.mix(0.04))
-        .draw()
-        .rendered()?;
-    let axis = BLACK.mix(0.5);
-    chart
-        .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], axis))
-        .rendered()?;
-    chart
-        .draw_series(LineSeries::new([(0.0, -ymax), (0.0, ymax)], axis))
-        .rendered()?;
+    let caption = match zoom {
+        None => format!("{} model: poles (eigenvalues)", a.model),
+        Some(_) => format!("{} model: slow poles (zoom near the origin)", a.model),
+    };
+    let mut chart = super::complex_plane(
+        area,
+        caption,
+        x,
+        ymax,
+        (
+            format!("real part σ (1/{unit})"),
+            format!("imaginary part ω_d (rad/{unit})"),
+        ),
+    )?;
     for (i, mode) in a.modes.iter().enumerate() {
         if !inside(&mode.eigenvalue) {
             continue;

@@ -112,51 +112,19 @@ where
         .filter(|r| shown(r))
         .map(|r| (r.re, r.im))
         .collect();
-    let (mut x0, mut x1) = all
-        .iter()
-        .fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
-    if x1 - x0 <= 0.0 {
-        (x0, x1) = (-1.0, 1.0);
-    }
-    let (x0, x1) = padded(x0, x1, 0.12);
-    let ymax = all.iter().fold(0.0f64, |m, p| m.max(p.1.abs()));
     let entries = 1 + set.functions.iter().filter(|f| !f.zeros.is_empty()).count();
-    let legend = ((20 * entries + 16) as f64 / 380.0).min(0.4);
-    let ymax = if ymax > 0.0 {
-        ymax / (2.0 * (0.47 - legend))
-    } else {
-        0.5 * (x1 - x0)
-    };
+    let (x, ymax) = super::plane_ranges(all.iter().copied(), 20 * entries + 16, 380.0);
     let unit = &set.time_unit;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            format!("{} model: poles (×) and zeros (○)", set.model),
-            (FONT, TITLE_SIZE),
-        )
-        .margin(14)
-        .x_label_area_size(46)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, -ymax..ymax)
-        .rendered()?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("real part (1/{unit})"))
-        .y_desc(format!("imaginary part (rad/{unit})"))
-        .axis_desc_style((FONT, LABEL_SIZE))
-        .label_style((FONT, TICK_SIZE))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .bold_line_style(BLACK.mix(0.12))
-        .light_line_style(BLACK.mix(0.04))
-        .draw()
-        .rendered()?;
-    let axis = BLACK.mix(0.5);
-    chart
-        .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], axis))
-        .rendered()?;
-    chart
-        .draw_series(LineSeries::new([(0.0, -ymax), (0.0, ymax)], axis))
-        .rendered()?;
+    let mut chart = super::complex_plane(
+        area,
+        format!("{} model: poles (×) and zeros (○)", set.model),
+        x,
+        ymax,
+        (
+            format!("real part (1/{unit})"),
+            format!("imaginary part (rad/{unit})"),
+        ),
+    )?;
     chart
         .draw_series(
             set.poles
