@@ -396,3 +396,30 @@ fn cli_require_level_and_formats() {
         Some(2)
     );
 }
+
+/// A nonlinear model is trimmed and linearized before the assessment (Stevens & Lewis
+/// F-16 at 502 ft/s, sea level).
+#[test]
+fn trimmed_nonlinear_model_is_assessed() {
+    let ac = aircraft::load(&repo_path("aircraft/f16.toml")).unwrap();
+    let req = Request {
+        mission: mission(Class::IV, Category::A, Some(FlightPhase::Co)),
+        speed_range: None,
+        airspeed_m_s: None,
+        trim: phugoid::linear::TrimPoint {
+            airspeed_m_s: Some(502.0 * 0.3048),
+            altitude_m: Some(0.0),
+        },
+    };
+    let e = quality::evaluate(&ac, &req).unwrap();
+    assert!(
+        e.notes
+            .iter()
+            .any(|n| n.contains("trimmed in steady level flight"))
+    );
+    let Ok(Some(dr)) = e.data.dutch_roll else {
+        panic!("{:?}", e.data.dutch_roll)
+    };
+    assert!(dr.wn > 1.0 && dr.zeta > 0.0, "{dr:?}");
+    assert_eq!(row(&e.assessment, "tau_R").status, Status::Evaluated);
+}
