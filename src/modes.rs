@@ -135,6 +135,8 @@ pub enum ModeKind {
     RollSpiral,
     /// A zero root belonging to a state that does not feed back (θ, ψ, h, …).
     Integrator,
+    /// Real root carried by an engine state: the engine's lag (e.g. the F-16's power lag).
+    EngineLag,
     /// No group of states carries a clear majority of the mode.
     Unidentified,
 }
@@ -154,6 +156,7 @@ impl ModeKind {
             ModeKind::DutchRoll => "Dutch roll",
             ModeKind::RollSpiral => "coupled roll-spiral",
             ModeKind::Integrator => "integrator",
+            ModeKind::EngineLag => "engine lag",
             ModeKind::Unidentified => "unidentified",
         }
     }
@@ -569,6 +572,8 @@ struct Shares {
     roll: f64,
     /// φ.
     bank: f64,
+    /// Engine states.
+    engine: f64,
 }
 
 fn shares(participation: &[f64], states: &[Signal]) -> Shares {
@@ -587,6 +592,7 @@ fn shares(participation: &[f64], states: &[Signal]) -> Shares {
             }
             SignalKind::RollRate => s.roll += p,
             SignalKind::Bank => s.bank += p,
+            SignalKind::EngineState => s.engine += p,
             _ => {}
         }
     }
@@ -657,6 +663,8 @@ pub fn identify(
         ModeKind::Spiral
     } else if s.height > SINGLE_SHARE {
         ModeKind::Height
+    } else if s.engine > SINGLE_SHARE {
+        ModeKind::EngineLag
     } else if s.short_period >= GROUP_SHARE {
         ModeKind::ShortPeriodReal
     } else if s.phugoid >= GROUP_SHARE {

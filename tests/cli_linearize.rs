@@ -176,53 +176,96 @@ fn every_bundled_aircraft_linearizes() {
     }
 }
 
-/// A file with only a nonlinear model is trimmed in level flight and linearized first.
+/// `--trim "FLAGS"` (the flags of `phugoid trim`) analyses a trimmed, numerically
+/// linearized condition of the nonlinear model; a turn couples the blocks into one model.
 #[test]
-fn nonlinear_only_file_is_trimmed_before_the_analysis() {
+fn trim_option_analyses_a_trimmed_nonlinear_condition() {
     let (code, out, err) = run(&[
         "linearize",
         "aircraft/f16.toml",
-        "--speed",
-        "502ft/s",
+        "--trim",
+        "--speed 502ft/s",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("note: trimmed at V = 153.01 m/s"), "{err}");
+    assert!(out.contains("longitudinal,A,alpha,rad,"), "{out}");
+    let (code, out, _) = run(&[
+        "modes",
+        "aircraft/f16.toml",
+        "--trim",
+        "--speed 502ft/s --altitude 0ft",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("Dutch roll") && out.contains("engine lag"),
+        "{out}"
+    );
+    assert!(
+        out.contains("(nonlinear model, trimmed and linearized)"),
+        "{out}"
+    );
+    // A 60° banked turn couples the blocks; position and heading, which nothing depends on,
+    // are left out, and the modes are still named.
+    let (code, out, err) = run(&[
+        "modes",
+        "aircraft/f16.toml",
+        "--trim",
+        "--speed 502ft/s --bank 60deg",
         "--format",
         "csv",
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        err.contains("note: trimmed in steady level flight at V = 153.01 m/s"),
+        err.contains("coupled: full model") && err.contains("psi, north, east"),
         "{err}"
     );
-    assert!(out.contains("longitudinal,A,alpha,rad,"), "{out}");
+    for name in [
+        "full,1,Dutch roll",
+        "roll",
+        "short period",
+        "phugoid",
+        "height mode",
+    ] {
+        assert!(out.contains(name), "{name} missing in\n{out}");
+    }
+    // The A-4's derivative model trimmed as a global nonlinear model gives its analytic
+    // short period (the trim balances the weight exactly, so the phugoid moves slightly).
     let (code, out, _) = run(&[
         "modes",
-        "aircraft/f16.toml",
-        "--speed",
-        "502ft/s",
-        "--altitude",
-        "0ft",
-    ]);
-    assert_eq!(code, 0);
-    assert!(
-        out.contains("Dutch roll") && out.contains("(nonlinear model, trimmed and linearized)"),
-        "{out}"
-    );
-    // A trim that cannot be found is an analysis failure (exit 1), with the reason.
-    let (code, _, err) = run(&["modes", "aircraft/f16.toml", "--speed", "60ft/s"]);
-    assert_eq!(code, 1, "{err}");
-    // A bad unit is a usage error.
-    let (code, _, err) = run(&["modes", "aircraft/f16.toml", "--speed", "502furlongs"]);
-    assert_eq!(code, 2);
-    assert!(err.contains("unknown unit"), "{err}");
-    // On a derivative file the trim point does not apply, and says so.
-    let (code, _, err) = run(&[
-        "linearize",
         "aircraft/a4-skyhawk.toml",
-        "--speed",
-        "400ft/s",
+        "--trim",
+        "--speed 446.58ft/s",
+        "--format",
+        "csv",
     ]);
     assert_eq!(code, 0);
+    assert!(out.contains("longitudinal,1,short period,-1.169"), "{out}");
+    // No reference condition: the message says how to give one (usage error).
+    let (code, out, err) = run(&["linearize", "aircraft/f16.toml"]);
+    assert_eq!(code, 2);
     assert!(
-        err.contains("--speed and --altitude choose the trim of a nonlinear-only model"),
+        out.is_empty() && err.contains("--trim") && err.contains("phugoid trim"),
+        "{err}"
+    );
+    // Sweeps, bad flags and failed trims.
+    let (code, _, err) = run(&[
+        "modes",
+        "aircraft/f16.toml",
+        "--trim",
+        "--speed 502ft/s,600ft/s",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("describes 2 flight conditions"), "{err}");
+    let (code, _, _) = run(&["modes", "aircraft/f16.toml", "--trim", "--sped 502ft/s"]);
+    assert_eq!(code, 2);
+    let (code, _, err) = run(&["modes", "aircraft/f16.toml", "--trim", "--speed 60ft/s"]);
+    assert_eq!(code, 1, "{err}");
+    let (code, _, err) = run(&["modes", "aircraft/m2-f2.toml", "--trim", "--speed 450ft/s"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("no nonlinear model") || err.contains("needs a nonlinear model"),
         "{err}"
     );
 }

@@ -406,16 +406,13 @@ fn trimmed_nonlinear_model_is_assessed() {
         mission: mission(Class::IV, Category::A, Some(FlightPhase::Co)),
         speed_range: None,
         airspeed_m_s: None,
-        trim: phugoid::linear::TrimPoint {
-            airspeed_m_s: Some(502.0 * 0.3048),
-            altitude_m: Some(0.0),
-        },
+        trim: Some(phugoid::trim::TrimSpec::level(502.0 * 0.3048, 0.0)),
     };
     let e = quality::evaluate(&ac, &req).unwrap();
     assert!(
         e.notes
             .iter()
-            .any(|n| n.contains("trimmed in steady level flight"))
+            .any(|n| n.contains("trimmed at V = 153.01 m/s"))
     );
     let Ok(Some(dr)) = e.data.dutch_roll else {
         panic!("{:?}", e.data.dutch_roll)

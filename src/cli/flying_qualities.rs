@@ -3,7 +3,7 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::{Failure, TrimPointArgs, load_aircraft};
+use super::{Failure, TrimOption, load_aircraft};
 use phugoid::quality::{
     self, Assessment, Category, Class, FlightData, FlightPhase, Level, Mission, Request,
     SpeedRange, Standard,
@@ -40,7 +40,7 @@ pub struct FlyingQualitiesArgs {
     #[arg(long)]
     pub airspeed: Option<f64>,
     #[command(flatten)]
-    pub trim: TrimPointArgs,
+    pub trim: TrimOption,
     /// Exit with code 1 if any criterion is worse than this Level (for CI scripts).
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
     pub require_level: Option<u8>,
@@ -63,6 +63,8 @@ struct Json<'a> {
 
 pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
     let aircraft = load_aircraft(&args.file)?;
+    let (owned, trim) = args.trim.resolve(&aircraft, &args.file)?;
+    let aircraft = owned.unwrap_or(aircraft);
     let category = match (args.phase, args.category) {
         (Some(p), _) => p.category(),
         (None, Some(c)) => c,
@@ -80,7 +82,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         },
         speed_range: args.speed_range,
         airspeed_m_s,
-        trim: args.trim.point(aircraft.units)?,
+        trim,
     };
     let evaluation = quality::evaluate(&aircraft, &request).map_err(Failure::from_linearize)?;
     for n in &evaluation.notes {

@@ -184,41 +184,65 @@ pub struct ModelArgs {
     #[arg(long, value_enum)]
     pub units: Option<UnitSystem>,
     #[command(flatten)]
-    pub trim: TrimPointArgs,
+    pub trim: TrimOption,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
 }
 
-/// For files that hold only a nonlinear model: where to trim (steady level flight) and
-/// linearize before the analysis. For other trims, use `phugoid trim FILE --linearize`.
+/// `--trim "FLAGS"`: analyse a trimmed, numerically linearized condition of the aircraft's
+/// nonlinear model (a `[nonlinear]` model, or Durham's derivatives used as a global model).
 #[derive(Args)]
-pub struct TrimPointArgs {
-    /// Nonlinear models: trim airspeed, with a unit (502ft/s, 150m/s, 300kt); default: the
-    /// file's reference airspeed.
-    #[arg(long)]
-    pub speed: Option<String>,
-    /// Nonlinear models: trim altitude, with a unit (10000ft, 3km); default: the file's
-    /// reference altitude.
-    #[arg(long)]
-    pub altitude: Option<String>,
+pub struct TrimOption {
+    /// Trim the nonlinear model first and analyse its numerical linearization; the value is
+    /// the flags of `phugoid trim` for one flight condition, quoted, e.g.
+    /// --trim "--speed 502ft/s --altitude 10000ft --bank 30deg". Without it, a file that holds
+    /// only a nonlinear model is trimmed in level flight at its reference condition.
+    #[arg(long, value_name = "TRIM FLAGS", allow_hyphen_values = true)]
+    pub trim: Option<String>,
 }
 
-impl TrimPointArgs {
-    /// The trim point in SI; bare numbers are in the file's units.
-    pub fn point(&self, file_units: UnitSystem) -> Result<linear::TrimPoint, Failure> {
-        Ok(linear::TrimPoint {
-            airspeed_m_s: self
-                .speed
-                .as_deref()
-                .map(|s| quantity(s, "--speed", Some(Dimension::Speed), file_units))
-                .transpose()?,
-            altitude_m: self
-                .altitude
-                .as_deref()
-                .map(|s| quantity(s, "--altitude", Some(Dimension::Length), file_units))
-                .transpose()?,
-        })
+/// The flags of `phugoid trim`, parsed from the value of `--trim`.
+#[derive(Parser)]
+#[command(name = "--trim", disable_help_flag = true)]
+struct TrimFlags {
+    #[command(flatten)]
+    args: TrimArgs,
+}
+
+type Resolved = (Option<Aircraft>, Option<phugoid::trim::TrimSpec>);
+
+impl TrimOption {
+    /// The trim condition, and (when `--trim` is given) a copy of the aircraft whose
+    /// nonlinear model has `--engine-out` applied.
+    pub fn resolve(
+        &self,
+        aircraft: &Aircraft,
+        file: &std::path::Path,
+    ) -> Result<Resolved, Failure> {
+        let Some(text) = &self.trim else {
+            return Ok((None, None));
+        };
+        let words = std::iter::once("--trim".to_string())
+            .chain(std::iter::once(file.display().to_string()))
+            .chain(text.split_whitespace().map(str::to_string));
+        let flags = TrimFlags::try_parse_from(words)
+            .map_err(|e| Failure::input(format!("--trim \"{text}\": {}", e.kind())))?;
+        if !flags.args.set.is_empty() {
+            return Err(Failure::input(
+                "--trim: --set is not available here; use `phugoid trim FILE --set ... --linearize`",
+            ));
+        }
+        let (model, mut specs) = trim::model_and_specs(&flags.args, aircraft)?;
+        if specs.len() != 1 {
+            return Err(Failure::input(format!(
+                "--trim \"{text}\" describes {} flight conditions: give one (sweeps: `phugoid trim`)",
+                specs.len()
+            )));
+        }
+        let mut owned = aircraft.clone();
+        owned.nonlinear = Some(model);
+        Ok((Some(owned), specs.pop()))
     }
 }
 
@@ -345,12 +369,14 @@ pub fn prepared_models(
     args: &ModelArgs,
     form: Form,
 ) -> Result<Vec<linear::StateSpace>, Failure> {
+    let (owned, trim) = args.trim.resolve(aircraft, &args.file)?;
+    let aircraft = owned.as_ref().unwrap_or(aircraft);
     let opts = ModelOptions {
         states: args.states,
         axes: args.axes,
         form,
         units: args.units,
-        trim: args.trim.point(aircraft.units)?,
+        trim,
     };
     let prepared = linear::prepare_models(aircraft, &opts).map_err(Failure::from_linearize)?;
     if prepared.models.is_empty() {

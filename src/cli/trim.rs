@@ -164,17 +164,12 @@ struct TrimEntry<'a> {
     models: Vec<report::StateSpaceJson<'a>>,
 }
 
-pub fn run(args: &TrimArgs) -> Result<String, Failure> {
-    let overrides = args
-        .set
-        .iter()
-        .map(|kv| {
-            kv.split_once('=')
-                .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
-                .ok_or_else(|| Failure::input(format!("--set {kv}: expected KEY=VALUE")))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    let aircraft = load_aircraft_with(&args.file, &overrides)?;
+/// The nonlinear model (with `--engine-out` applied) and the trim conditions the flags
+/// describe: one per speed and altitude of a sweep.
+pub fn model_and_specs(
+    args: &TrimArgs,
+    aircraft: &phugoid::aircraft::Aircraft,
+) -> Result<(phugoid::dynamics::NonlinearModel, Vec<TrimSpec>), Failure> {
     let Some(mut model) = aircraft.nonlinear.clone() else {
         return Err(Failure::input(format!(
             "{}: a state-space file cannot be trimmed (it has no nonlinear model)",
@@ -197,9 +192,7 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
             }
         }
     }
-    let model = &model;
     let fu = aircraft.units;
-    let units = args.units.unwrap_or(fu);
     let reference = model.reference.as_ref();
     let speeds: Vec<(Option<f64>, Option<f64>)> = match (&args.speed, &args.mach) {
         (Some(_), Some(_)) => return Err(Failure::input("give --speed or --mach, not both")),
@@ -328,6 +321,24 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
             specs.push(s);
         }
     }
+    Ok((model, specs))
+}
+
+pub fn run(args: &TrimArgs) -> Result<String, Failure> {
+    let overrides = args
+        .set
+        .iter()
+        .map(|kv| {
+            kv.split_once('=')
+                .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+                .ok_or_else(|| Failure::input(format!("--set {kv}: expected KEY=VALUE")))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let aircraft = load_aircraft_with(&args.file, &overrides)?;
+    let (model, specs) = model_and_specs(args, &aircraft)?;
+    let model = &model;
+    let fu = aircraft.units;
+    let units = args.units.unwrap_or(fu);
     let results = trim::sweep(model, &specs);
     for t in results.iter().flatten() {
         for n in &t.notes {

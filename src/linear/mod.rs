@@ -10,6 +10,7 @@ pub use derivative_model::{
 };
 pub use transform::{
     StateSet, convert_units, nondimensionalize, to_alpha_beta_states, to_body_axes,
+    without_ignorable_states,
 };
 
 use nalgebra::DMatrix;
@@ -72,6 +73,8 @@ pub enum SignalKind {
     Bank,
     /// Heading ψ.
     Heading,
+    /// An engine state (spool speed, power level) of a nonlinear model with engine lag.
+    EngineState,
     /// Pitch-axis control δ_m (elevator).
     PitchControl,
     /// Roll-axis control δ_ℓ (aileron).
@@ -180,30 +183,17 @@ pub enum Form {
 }
 
 /// How to present the linear models of an aircraft.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ModelOptions {
     pub states: StateSet,
     pub axes: crate::aircraft::Axes,
     pub form: Form,
     /// Output unit system; `None` keeps the aircraft file's.
     pub units: Option<crate::units::UnitSystem>,
-    /// Where to trim a file that holds only a nonlinear model (default: its reference).
-    pub trim: TrimPoint,
-}
-
-/// Steady level flight condition at which a nonlinear-only model is trimmed and linearized.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct TrimPoint {
-    /// True airspeed (m/s); default: the model's reference.
-    pub airspeed_m_s: Option<f64>,
-    /// Altitude (m); default: the model's reference, else sea level.
-    pub altitude_m: Option<f64>,
-}
-
-impl TrimPoint {
-    fn is_set(&self) -> bool {
-        self.airspeed_m_s.is_some() || self.altitude_m.is_some()
-    }
+    /// Trim the aircraft's nonlinear model at this condition and linearize it numerically,
+    /// instead of using the file's linear models. A file that holds only a nonlinear model is
+    /// trimmed in steady level flight at its reference condition when this is `None`.
+    pub trim: Option<crate::trim::TrimSpec>,
 }
 
 impl Default for ModelOptions {
@@ -213,7 +203,7 @@ impl Default for ModelOptions {
             axes: crate::aircraft::Axes::Stability,
             form: Form::Dimensional,
             units: None,
-            trim: TrimPoint::default(),
+            trim: None,
         }
     }
 }
@@ -239,30 +229,48 @@ pub fn prepare_models(
     let mut notes = Vec::new();
     let mut airspeed_m_s = None;
     let nonlinear_only = matches!(&aircraft.model, Model::StateSpace(m) if m.is_empty());
-    if opts.trim.is_set() && !nonlinear_only {
-        notes.push(
-            "--speed and --altitude choose the trim of a nonlinear-only model; this file's \
-             linear models are used as they are"
-                .to_string(),
-        );
-    }
-    let models = match &aircraft.model {
-        Model::StateSpace(_) if nonlinear_only && aircraft.nonlinear.is_some() => {
-            let Some(model) = aircraft.nonlinear.as_ref() else {
-                unreachable!("checked by the match guard")
-            };
-            let (trim, models) = trim_and_linearize(model, &opts.trim, units)?;
+    let trim_spec = match (&opts.trim, &aircraft.nonlinear) {
+        (Some(spec), _) => Some(spec.clone()),
+        (None, Some(model)) if nonlinear_only => Some(reference_level_flight(model)?),
+        _ => None,
+    };
+    let models = match (&trim_spec, &aircraft.model) {
+        (Some(spec), _) => {
+            let model = aircraft.nonlinear.as_ref().ok_or_else(|| {
+                LinearizeError::MissingInput(
+                    "--trim needs a nonlinear model: this file holds state-space matrices only"
+                        .to_string(),
+                )
+            })?;
+            let (trim, mut models) = trim_and_linearize(model, spec, units)?;
+            if let [full] = models.as_mut_slice() {
+                let (reduced, removed) = without_ignorable_states(full);
+                if !removed.is_empty() {
+                    notes.push(format!(
+                        "states nothing depends on were left out of the full model: {}",
+                        removed.join(", ")
+                    ));
+                    *full = reduced;
+                }
+            }
             notes.push(format!(
-                "trimmed in steady level flight at V = {:.2} m/s, h = {:.0} m \
-                 (alpha = {:.3} deg; numerical linearization, body axes)",
+                "trimmed at V = {:.2} m/s, h = {:.0} m, gamma = {:.2} deg, bank = {:.2} deg \
+                 (alpha = {:.3} deg); numerical linearization, body axes{}",
                 trim.airspeed_m_s,
                 trim.altitude_m,
-                trim.alpha_rad.to_degrees()
+                trim.gamma_rad.to_degrees(),
+                trim.bank_rad.to_degrees(),
+                trim.alpha_rad.to_degrees(),
+                if models.len() == 1 {
+                    "; the longitudinal and lateral blocks are coupled: full model"
+                } else {
+                    ""
+                }
             ));
             airspeed_m_s = Some(trim.airspeed_m_s);
             models
         }
-        Model::StateSpace(models) => {
+        (None, Model::StateSpace(models)) => {
             if opts.axes != Axes::Stability
                 || opts.form != Form::Dimensional
                 || opts.states != StateSet::AlphaBeta
@@ -275,7 +283,7 @@ pub fn prepare_models(
             }
             models.iter().map(|m| convert_units(m, units)).collect()
         }
-        Model::Derivatives(ac) => {
+        (None, Model::Derivatives(ac)) => {
             let r = &ac.reference;
             airspeed_m_s = Some(r.airspeed_m_s);
             let models = match opts.form {
@@ -331,30 +339,28 @@ pub fn prepare_models(
     })
 }
 
-/// Trim a nonlinear model in steady level flight (at the requested or the model's reference
-/// airspeed and altitude) and linearize it numerically.
+/// Steady level flight at a nonlinear model's reference airspeed and altitude.
+fn reference_level_flight(
+    model: &crate::dynamics::NonlinearModel,
+) -> Result<crate::trim::TrimSpec, LinearizeError> {
+    let r = model.reference.as_ref().ok_or_else(|| {
+        LinearizeError::MissingInput(
+            "the nonlinear model has no reference flight condition: give the trim, e.g. \
+             --trim \"--speed 502ft/s --altitude 0ft\" (the flags of `phugoid trim`)"
+                .to_string(),
+        )
+    })?;
+    Ok(crate::trim::TrimSpec::level(r.airspeed_m_s, r.altitude_m))
+}
+
+/// Trim a nonlinear model and linearize it numerically: the decoupled longitudinal and
+/// lateral-directional blocks, or the full model when a turn or pull-up couples them.
 fn trim_and_linearize(
     model: &crate::dynamics::NonlinearModel,
-    point: &TrimPoint,
+    spec: &crate::trim::TrimSpec,
     units: crate::units::UnitSystem,
 ) -> Result<(crate::trim::Trim, Vec<StateSpace>), LinearizeError> {
-    let reference = model.reference.as_ref();
-    let airspeed = point
-        .airspeed_m_s
-        .or(reference.map(|r| r.airspeed_m_s))
-        .ok_or_else(|| {
-            LinearizeError::MissingInput(
-                "the nonlinear model has no reference airspeed: give --speed (e.g. 502ft/s), \
-                 or use `phugoid trim` for turns, climbs and other flight conditions"
-                    .to_string(),
-            )
-        })?;
-    let altitude = point
-        .altitude_m
-        .or(reference.map(|r| r.altitude_m))
-        .unwrap_or(0.0);
-    let spec = crate::trim::TrimSpec::level(airspeed, altitude);
-    let trim = crate::trim::trim(model, &spec).map_err(|e| LinearizeError::Trim(e.to_string()))?;
+    let trim = crate::trim::trim(model, spec).map_err(|e| LinearizeError::Trim(e.to_string()))?;
     let lin = crate::trim::linearize::trim_models(model, &trim, false, units)
         .map_err(|e| LinearizeError::Trim(format!("linearization at the trim: {e}")))?;
     Ok((trim, lin.models))

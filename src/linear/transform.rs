@@ -153,3 +153,35 @@ pub fn convert_units(ss: &StateSpace, units: UnitSystem) -> StateSpace {
     }
     ss.transformed(&t, &t_inv, states)
 }
+
+/// Remove the states that nothing depends on (zero column of A), repeatedly: position
+/// north/east, then heading, in a flat-Earth model. They are pure integrators — repeated
+/// zero roots that make the modal matrix defective — and carry no dynamics of their own.
+/// Returns the reduced model and the names of the removed states.
+pub fn without_ignorable_states(ss: &StateSpace) -> (StateSpace, Vec<String>) {
+    let mut keep: Vec<usize> = (0..ss.n_states()).collect();
+    loop {
+        let ignorable = keep
+            .iter()
+            .position(|&j| keep.iter().all(|&i| ss.a[(i, j)] == 0.0));
+        match ignorable {
+            Some(k) if keep.len() > 1 => {
+                keep.remove(k);
+            }
+            _ => break,
+        }
+    }
+    let removed = (0..ss.n_states())
+        .filter(|i| !keep.contains(i))
+        .map(|i| ss.states[i].name.clone())
+        .collect();
+    let reduced = StateSpace {
+        name: ss.name.clone(),
+        states: keep.iter().map(|&i| ss.states[i].clone()).collect(),
+        inputs: ss.inputs.clone(),
+        a: DMatrix::from_fn(keep.len(), keep.len(), |i, j| ss.a[(keep[i], keep[j])]),
+        b: DMatrix::from_fn(keep.len(), ss.b.ncols(), |i, j| ss.b[(keep[i], j)]),
+        time_unit: ss.time_unit.clone(),
+    };
+    (reduced, removed)
+}

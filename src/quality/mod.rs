@@ -808,15 +808,16 @@ mod tests {
 }
 
 /// What the user says about the mission and the flight condition.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Request {
     pub mission: Mission,
     /// Speed range for the Class III and IV roll-performance tables.
     pub speed_range: Option<SpeedRange>,
     /// True airspeed (m/s) for state-space files (derivative models carry their own).
     pub airspeed_m_s: Option<f64>,
-    /// Where to trim a file that holds only a nonlinear model.
-    pub trim: crate::linear::TrimPoint,
+    /// Trim the nonlinear model here and assess its linearization (see
+    /// [`crate::linear::ModelOptions::trim`]).
+    pub trim: Option<crate::trim::TrimSpec>,
 }
 
 /// Linearize (or take as given) an aircraft's models, measure them and assess them.
@@ -827,7 +828,7 @@ pub fn evaluate(
     use crate::aircraft::{ControlRole, Model};
     let opts = crate::linear::ModelOptions {
         units: Some(crate::units::UnitSystem::Si),
-        trim: request.trim,
+        trim: request.trim.clone(),
         ..Default::default()
     };
     let prepared = crate::linear::prepare_models(aircraft, &opts)?;

@@ -123,7 +123,14 @@ pub fn linearize(
     let states = model
         .state_labels()
         .iter()
-        .map(|(n, u)| Signal::new(n, u))
+        .enumerate()
+        .map(|(k, (n, u))| {
+            let mut s = Signal::new(n, u);
+            if k >= crate::dynamics::N_RIGID {
+                s.kind = crate::linear::SignalKind::EngineState;
+            }
+            s
+        })
         .collect();
     let inputs = (0..u.len()).map(|j| control_signal(model, j)).collect();
     Ok(Linearization {
