@@ -97,13 +97,18 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
     }
     let output = match args.format {
         Format::Table => {
-            let mut t = quality::assessment_table(&assessment);
+            let (mut t, notes) = quality::assessment_display(&assessment);
             t.title = format!("{}: {}", aircraft.name, t.title);
             let overall = assessment.overall.map_or("none evaluated", Level::name);
-            format!(
-                "{}\noverall: {overall} (worst over the evaluated criteria)\n",
-                report::render_tables(&[t])
-            )
+            let mut out = report::render_tables(&[t]);
+            for n in notes {
+                out.push_str(&n);
+                out.push('\n');
+            }
+            out.push_str(&format!(
+                "\noverall: {overall} (worst over the evaluated criteria)\n"
+            ));
+            out
         }
         Format::Csv => report::render_csv(&quality::assessment_table(&assessment))
             .map_err(Failure::analysis)?,

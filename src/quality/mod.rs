@@ -932,3 +932,43 @@ pub fn assessment_table(a: &Assessment) -> crate::report::DataTable {
     }
     t
 }
+
+/// The assessment for a terminal: [`assessment_table`] without the machine `quantity` column
+/// and with each note replaced by a reference `[k]` to a footnote, so the table fits a
+/// terminal; returns the table and the numbered footnotes.
+pub fn assessment_display(a: &Assessment) -> (crate::report::DataTable, Vec<String>) {
+    use crate::report::Value;
+    let mut t = assessment_table(a);
+    let quantity = t.columns.iter().position(|c| c == "quantity");
+    let note = t.columns.iter().position(|c| c == "note");
+    let mut notes: Vec<String> = Vec::new();
+    if let Some(k) = note {
+        t.columns[k] = "see".to_string();
+        for row in &mut t.rows {
+            if let Value::Text(text) = &row[k]
+                && !text.is_empty()
+            {
+                let index = match notes.iter().position(|n| n == text) {
+                    Some(i) => i,
+                    None => {
+                        notes.push(text.clone());
+                        notes.len() - 1
+                    }
+                };
+                row[k] = Value::Text(format!("[{}]", index + 1));
+            }
+        }
+    }
+    if let Some(q) = quantity {
+        t.columns.remove(q);
+        for row in &mut t.rows {
+            row.remove(q);
+        }
+    }
+    let footnotes = notes
+        .iter()
+        .enumerate()
+        .map(|(i, n)| format!("[{}] {n}", i + 1))
+        .collect();
+    (t, footnotes)
+}
