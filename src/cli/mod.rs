@@ -44,10 +44,13 @@ const EXIT_INPUT: i32 = 2;
 #[command(
     name = "phugoid",
     version,
-    about = "Aircraft flight dynamics from the command line: linear models, modes, transfer \
-             functions and flying qualities from TOML aircraft definitions.",
-    after_help = "Examples:\n  phugoid linearize aircraft/a4-skyhawk.toml\n  phugoid linearize \
-                  aircraft/a4-skyhawk.toml --states velocity --format csv\n\nAircraft file format: \
+    about = "Aircraft flight dynamics from the command line: trim, linear models, modes, transfer \
+             functions, flying qualities and near-orbital long-period modes from TOML aircraft \
+             definitions.",
+    after_help = "Examples:\n  phugoid linearize aircraft/a4-skyhawk.toml\n  phugoid modes \
+                  aircraft/a4-skyhawk.toml\n  phugoid flying-qualities aircraft/a4-skyhawk.toml \
+                  --class IV --phase GA\n  phugoid trim aircraft/f16.toml --speed 502ft/s \
+                  --linearize\n\nAircraft file format: \
                   docs/aircraft-format.md. Output shapes: docs/output.md."
 )]
 struct Cli {
