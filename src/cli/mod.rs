@@ -13,7 +13,7 @@ use clap::{Args, Parser, Subcommand};
 
 use phugoid::aircraft::{self, Aircraft, Axes, Model};
 use phugoid::linear::{self, Form, ModelOptions, StateSet};
-use phugoid::report::Format;
+use phugoid::report::{self, Format};
 use phugoid::units::{Dimension, UnitSystem};
 
 mod completions;
@@ -355,6 +355,41 @@ pub fn run() -> i32 {
             f.code
         }
     }
+}
+
+/// CSV holds one table: which of the optional detail groups (`tables[1..]`) was asked for,
+/// if any; `flags` names the options for the message when more than one was.
+pub fn single_detail(
+    tables: &[Vec<report::DataTable>],
+    flags: &str,
+) -> Result<Option<usize>, Failure> {
+    let asked: Vec<usize> = (1..tables.len())
+        .filter(|&i| !tables[i].is_empty())
+        .collect();
+    match asked.as_slice() {
+        [] => Ok(None),
+        [one] => Ok(Some(*one)),
+        _ => Err(Failure::input(format!(
+            "--format csv writes one table: choose one of {flags}"
+        ))),
+    }
+}
+
+/// One CSV table from the per-model tables of one kind, which must share their columns.
+pub fn stack_tables(group: &[report::DataTable]) -> Result<report::DataTable, Failure> {
+    let (first, rest) = group
+        .split_first()
+        .ok_or_else(|| Failure::input("nothing to write"))?;
+    let mut flat = first.clone();
+    for t in rest {
+        if t.columns != flat.columns {
+            return Err(Failure::input(
+                "the models have different columns: choose one with --model-name for CSV",
+            ));
+        }
+        flat.rows.extend(t.rows.iter().cloned());
+    }
+    Ok(flat)
 }
 
 /// Load an aircraft file, printing its load-time warnings on stderr.

@@ -3,7 +3,10 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::{Failure, ModelArgs, flight_condition_line, load_aircraft, prepared_models};
+use super::{
+    Failure, ModelArgs, flight_condition_line, load_aircraft, prepared_models, single_detail,
+    stack_tables,
+};
 use phugoid::aircraft::Model;
 use phugoid::linear::Form;
 use phugoid::report::{self, Format};
@@ -187,27 +190,12 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
         }
         Format::Csv => {
             // One flat table: the modes, or the single detail table asked for.
-            let detail: Vec<usize> = (1..5).filter(|&i| !tables[i].is_empty()).collect();
-            let pick = match detail.as_slice() {
-                [] => 0,
-                [one] => *one,
-                _ => {
-                    return Err(Failure::input(
-                        "--format csv writes one table: choose one of --eigenvectors, \
-                         --sensitivity, --approximations, --response",
-                    ));
-                }
-            };
-            let group = &tables[pick];
-            let mut flat = group[0].clone();
-            for t in &group[1..] {
-                if t.columns != flat.columns {
-                    return Err(Failure::input(
-                        "the models have different states: use --model-name to choose one for CSV",
-                    ));
-                }
-                flat.rows.extend(t.rows.iter().cloned());
-            }
+            let pick = single_detail(
+                &tables,
+                "--eigenvectors, --sensitivity, --approximations, --response",
+            )?
+            .unwrap_or(0);
+            let flat = stack_tables(&tables[pick])?;
             report::render_csv(&flat).map_err(Failure::analysis)
         }
         Format::Json => report::render_json(&ModesJson {

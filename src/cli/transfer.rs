@@ -5,7 +5,10 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::{Failure, ModelArgs, flight_condition_line, load_aircraft, prepared_models};
+use super::{
+    Failure, ModelArgs, flight_condition_line, load_aircraft, prepared_models, single_detail,
+    stack_tables,
+};
 use phugoid::linear::{Form, StateSpace};
 use phugoid::report::{self, DataTable, Format};
 use phugoid::transfer::{self, Method, Options, SteadyState, TransferSet, faddeev, freq, time};
@@ -404,33 +407,18 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
             Ok(format!("{heading}\n\n{}", report::render_tables(&all)))
         }
         Format::Csv => {
-            let detail: Vec<usize> = (1..6).filter(|&i| !tables[i].is_empty()).collect();
-            let flat = match detail.as_slice() {
-                [] => transfer::transfer_csv(
+            let detail = single_detail(
+                &tables,
+                "--resolvent, --steady-state, --bode, --margins, --response",
+            )?;
+            let flat = match detail {
+                None => transfer::transfer_csv(
                     &json
                         .iter()
                         .map(|m| m.transfer_functions.clone())
                         .collect::<Vec<_>>(),
                 ),
-                [one] => {
-                    let group = &tables[*one];
-                    let mut flat = group[0].clone();
-                    for t in &group[1..] {
-                        if t.columns != flat.columns {
-                            return Err(Failure::input(
-                                "the models have different columns: choose one with --model-name for CSV",
-                            ));
-                        }
-                        flat.rows.extend(t.rows.iter().cloned());
-                    }
-                    flat
-                }
-                _ => {
-                    return Err(Failure::input(
-                        "--format csv writes one table: choose one of --resolvent, --steady-state, \
-                         --bode, --margins, --response",
-                    ));
-                }
+                Some(i) => stack_tables(&tables[i])?,
             };
             report::render_csv(&flat).map_err(Failure::analysis)
         }
