@@ -420,3 +420,74 @@ fn trimmed_nonlinear_model_is_assessed() {
     assert!(dr.wn > 1.0 && dr.zeta > 0.0, "{dr:?}");
     assert_eq!(row(&e.assessment, "tau_R").status, Status::Evaluated);
 }
+
+/// Roll performance (3.3.4): the time to bank under abrupt full aileron, found by the
+/// assessment's exact zero-order-hold simulation, agrees with an independent RK4 integration
+/// of the same lateral-directional model; Table IXb (Class IV, Category A, range M) asks for
+/// 90° within 1.3 / 1.7 / 2.6 s.
+#[test]
+fn roll_performance_time_to_bank_matches_an_independent_integration() {
+    let text = std::fs::read_to_string(repo_path("aircraft/a4-skyhawk.toml")).unwrap();
+    let text = text.replace(
+        "roll = { name = \"aileron\", positive = \"right roll (sign of Cl_dl in Table A.1)\" }",
+        "roll = { name = \"aileron\", min = -20.0, max = 20.0 }",
+    );
+    assert!(text.contains("min = -20.0, max = 20.0"));
+    let ac = aircraft::parse("a4-limits.toml", &text).unwrap();
+    let req = Request {
+        mission: mission(Class::IV, Category::A, Some(FlightPhase::Ga)),
+        speed_range: Some(quality::SpeedRange::Medium),
+        airspeed_m_s: None,
+        trim: None,
+    };
+    let e = quality::evaluate(&ac, &req).unwrap();
+    let rt = e.data.roll_time.as_ref().unwrap();
+    assert_eq!(rt.requirement.bank_deg, 90.0);
+    assert_eq!(rt.requirement.time_s, [1.3, 1.7, 2.6]);
+    let ours = rt.time_s.unwrap();
+
+    // RK4 on the SI lateral model, 20° of aileron in the direction of positive roll rate.
+    let opts = phugoid::linear::ModelOptions {
+        units: Some(phugoid::units::UnitSystem::Si),
+        ..Default::default()
+    };
+    let lat = phugoid::linear::prepare_models(&ac, &opts).unwrap().models[1].clone();
+    let (ip, iphi) = (1, 3);
+    let b = lat.b.column(0).into_owned();
+    let u = 20f64.to_radians() * b[ip].signum();
+    let f = |x: &nalgebra::DVector<f64>| &lat.a * x + &b * u;
+    let dt = 1e-4;
+    let mut x = nalgebra::DVector::zeros(4);
+    let mut t = 0.0;
+    let target = 90f64.to_radians();
+    let reference = loop {
+        let k1 = f(&x);
+        let k2 = f(&(&x + &k1 * (dt / 2.0)));
+        let k3 = f(&(&x + &k2 * (dt / 2.0)));
+        let k4 = f(&(&x + &k3 * dt));
+        let next = &x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        if next[iphi].abs() >= target {
+            let frac = (target - x[iphi].abs()) / (next[iphi].abs() - x[iphi].abs());
+            break t + frac * dt;
+        }
+        x = next;
+        t += dt;
+        assert!(t < 20.0, "no 90° within 20 s");
+    };
+    assert!(
+        (ours - reference).abs() < 1e-3,
+        "ours {ours} s, RK4 {reference} s"
+    );
+    let row = row(&e.assessment, "t_bank");
+    assert_eq!(row.measured, Some(ours));
+    let expected = if ours <= 1.3 {
+        Level::One
+    } else if ours <= 1.7 {
+        Level::Two
+    } else if ours <= 2.6 {
+        Level::Three
+    } else {
+        Level::WorseThanThree
+    };
+    assert_eq!(row.level, Some(expected));
+}
