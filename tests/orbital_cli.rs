@@ -3,22 +3,7 @@
 
 mod common;
 
-use assert_cmd::Command;
-use common::repo_path;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::cargo_bin("phugoid")
-        .expect("binary")
-        .current_dir(repo_path(""))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::{repo_path, run};
 
 const ETKIN: &str = "aircraft/etkin-vehicle.toml";
 

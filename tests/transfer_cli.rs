@@ -3,22 +3,7 @@
 
 mod common;
 
-use assert_cmd::Command;
-use common::{assert_printed, repo_path};
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::cargo_bin("phugoid")
-        .unwrap()
-        .current_dir(repo_path(""))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::{assert_printed, repo_path, run};
 
 fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
     let mut lines = text.lines();

@@ -3,22 +3,7 @@
 
 mod common;
 
-use assert_cmd::Command;
-use common::repo_path;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::cargo_bin("phugoid")
-        .unwrap()
-        .args(args)
-        .current_dir(repo_path(""))
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::{repo_path, run};
 
 fn csv_column(out: &str, name: &str) -> Vec<String> {
     let mut lines = out.lines();
