@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{assert_printed, repo_path, run};
+use common::{assert_printed, run};
 
 fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
     let mut lines = text.lines();

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{repo_path, run};
+use common::run;
 
 fn csv_column(out: &str, name: &str) -> Vec<String> {
     let mut lines = out.lines();
