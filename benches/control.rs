@@ -31,7 +31,9 @@ fn a4_pitch_damper_close_and_modes(bencher: Bencher) {
         actuators: vec![Actuator {
             input: "elevator".into(),
             time_constant: 0.05,
+            limits: Default::default(),
         }],
+        interconnects: vec![],
     };
     bencher.bench(|| {
         let cl = control::close_loop(black_box(&long), black_box(&law), &ctx).unwrap();

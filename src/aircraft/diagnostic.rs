@@ -86,21 +86,43 @@ impl fmt::Display for Diagnostic {
     }
 }
 
-/// Byte span of the value at a key path (`["mass", "ixx"]`) in a parsed document, or of the
-/// deepest table on the path that exists.
+/// Byte span of the value at a key path (`["mass", "ixx"]`; a numeric key indexes an array,
+/// `["control_law", "damper", "feedback", "1"]`) in a parsed document, or of the deepest
+/// table on the path that exists.
 pub fn span_of(doc: &DeTable<'_>, path: &[&str]) -> Option<Range<usize>> {
     let mut table = doc;
     let mut best = None;
-    for (i, key) in path.iter().enumerate() {
-        let (k, v) = table.iter().find(|(k, _)| k.get_ref().as_ref() == *key)?;
+    let mut i = 0;
+    while i < path.len() {
+        let (k, v) = table
+            .iter()
+            .find(|(k, _)| k.get_ref().as_ref() == path[i])?;
+        best = Some(k.span());
+        let mut v = v;
+        while i + 1 < path.len() {
+            let DeValue::Array(items) = v.get_ref() else {
+                break;
+            };
+            match path[i + 1]
+                .parse::<usize>()
+                .ok()
+                .and_then(|ix| items.get(ix))
+            {
+                Some(item) => {
+                    v = item;
+                    i += 1;
+                }
+                None => return Some(v.span()),
+            }
+        }
         if i + 1 == path.len() {
             return Some(v.span());
         }
-        best = Some(k.span());
         match v.get_ref() {
             DeValue::Table(t) => table = t,
             _ => return best,
         }
+        i += 1;
     }
     best
 }

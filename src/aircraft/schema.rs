@@ -48,6 +48,11 @@ pub struct FileSchema {
     #[serde(default)]
     #[schemars(with = "Option<serde_json::Map<String, serde_json::Value>>")]
     pub orbital: Option<toml::Value>,
+    /// Control laws, `[control_law.NAME]` (docs/aircraft-format.md); parsed and validated
+    /// by the `control` module, not here.
+    #[serde(default)]
+    #[schemars(with = "Option<serde_json::Map<String, serde_json::Value>>")]
+    pub control_law: Option<toml::Value>,
     /// Nonlinear model: build-up aerodynamics, propulsion, atmosphere (docs/aircraft-format.md).
     #[serde(default)]
     #[schemars(with = "Option<serde_json::Map<String, serde_json::Value>>")]

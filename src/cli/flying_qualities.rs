@@ -46,13 +46,9 @@ pub struct FlyingQualitiesArgs {
     /// Exit with code 1 if any criterion is worse than this Level (for CI scripts).
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
     pub require_level: Option<u8>,
-    /// Assess the augmented aircraft: close a feedback loop first, in Durham's convention
-    /// u = K y + r (as on `phugoid modes`), e.g. --feedback elevator=0.222*q. Repeatable.
-    #[arg(long, value_name = "LAW", allow_hyphen_values = true)]
-    pub feedback: Vec<String>,
-    /// A first-order actuator 1/(T s + 1) on an input, INPUT=T (s). Repeatable.
-    #[arg(long, value_name = "INPUT=T")]
-    pub actuator: Vec<String>,
+    /// The augmented aircraft: control laws closed first (as on `phugoid modes`).
+    #[command(flatten)]
+    pub law: super::LawArgs,
     /// Output format.
     #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
     pub format: Format,
@@ -87,13 +83,8 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         eprintln!("note: {}", n.describe(aircraft.units));
     }
     super::print_trim_warnings(&prepared);
-    let prepared = super::with_feedback(
-        &args.feedback,
-        &args.actuator,
-        &aircraft,
-        prepared,
-        UnitSystem::Si,
-    )?;
+    let prepared =
+        super::with_feedback(&args.law, &args.file, &aircraft, prepared, UnitSystem::Si)?;
     let given = args
         .airspeed
         .map(|q| q.to_si(Dimension::Speed, aircraft.units))

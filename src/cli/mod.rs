@@ -214,19 +214,35 @@ pub struct ModelArgs {
     pub units: Option<UnitSystem>,
     #[command(flatten)]
     pub trim: TrimOption,
+    #[command(flatten)]
+    pub law: LawArgs,
+    /// Output format.
+    #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
+    pub format: Format,
+}
+
+/// The control laws closed around the models before the analysis (Durham ch. 12), in
+/// the order given: `--law` first (inner loops first), then the inline `--feedback` and
+/// `--actuator` as one more law.
+#[derive(Args, Default)]
+pub struct LawArgs {
+    /// Close a control law before the analysis: NAME (a [control_law.NAME] of the aircraft
+    /// file), FILE (every law of a law file, in file order) or FILE#NAME. Repeatable,
+    /// applied in order, inner loops first. E.g. --law pitch_damper on
+    /// aircraft/a4-skyhawk.toml.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub law: Vec<String>,
     /// Close a feedback loop before the analysis, in Durham's convention u = K y + r
     /// (positive feedback): INPUT = GAIN*OUTPUT [* FILTER] (± more terms); filters
-    /// washout(T), lag(T), lead_lag(T1,T2), pi(T), integral. Repeatable. E.g. the A-4
-    /// pitch damper: --feedback "elevator = 0.222*q".
+    /// washout(T), lag(T), lead_lag(T1,T2), pi(T), integral, second_order(WN,ZETA),
+    /// notch(WN,ZZ,ZP), delay(T[,ORDER]), tf([NUM],[DEN]). Repeatable. E.g. the A-4 pitch
+    /// damper: --feedback "elevator = 0.222*q".
     #[arg(long, value_name = "LAW", allow_hyphen_values = true)]
     pub feedback: Vec<String>,
     /// A first-order actuator 1/(T s + 1) on an input, INPUT=T (model time unit), e.g.
     /// elevator=0.05s. Repeatable.
     #[arg(long, value_name = "INPUT=T")]
     pub actuator: Vec<String>,
-    /// Output format.
-    #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
-    pub format: Format,
 }
 
 /// `--trim "FLAGS"`: analyse a trimmed, numerically linearized condition of the aircraft's
@@ -486,30 +502,50 @@ pub fn load_models(args: &ModelArgs, form: Form) -> Result<(Aircraft, PreparedMo
         );
     }
     print_trim_warnings(&prepared);
-    let prepared = with_feedback(&args.feedback, &args.actuator, &aircraft, prepared, units)?;
+    let prepared = with_feedback(&args.law, &args.file, &aircraft, prepared, units)?;
     Ok((aircraft, prepared))
 }
 
-/// The models with the `--feedback` and `--actuator` law closed around them (`units`: the
-/// unit system the models are in).
+/// The laws of `laws` (the `--law`, `--feedback` and `--actuator` flags) closed around
+/// the models, in order (`file`: the aircraft file, for `--law NAME`; `units`: the unit
+/// system the models are in).
 pub fn with_feedback(
-    feedback: &[String],
-    actuator: &[String],
+    laws: &LawArgs,
+    file: &std::path::Path,
     aircraft: &Aircraft,
     mut prepared: PreparedModels,
     units: UnitSystem,
 ) -> Result<PreparedModels, Failure> {
-    if feedback.is_empty() && actuator.is_empty() {
+    use phugoid::control;
+    let mut sequence: Vec<(String, control::Law)> = Vec::new();
+    for spec in &laws.law {
+        for named in resolve_law(spec, file)? {
+            let mut label = format!("law `{}`", named.name);
+            if let Some(d) = &named.description {
+                label.push_str(&format!(" ({d})"));
+            }
+            if named.negative_convention {
+                label.push_str(", written u = -K y + r: gains negated");
+            }
+            sequence.push((label, named.law));
+        }
+    }
+    let mut inline = control::Law::default();
+    for text in &laws.feedback {
+        inline
+            .feedback
+            .extend(control::parse_feedback(text).map_err(Failure::of)?);
+    }
+    for text in &laws.actuator {
+        inline
+            .actuators
+            .push(control::parse_actuator(text).map_err(Failure::of)?);
+    }
+    if !inline.is_empty() {
+        sequence.push((String::new(), inline));
+    }
+    if sequence.is_empty() {
         return Ok(prepared);
-    }
-    let mut law = phugoid::control::Law::default();
-    for text in feedback {
-        law.feedback
-            .extend(phugoid::control::parse_feedback(text).map_err(Failure::of)?);
-    }
-    for text in actuator {
-        law.actuators
-            .push(phugoid::control::parse_actuator(text).map_err(Failure::of)?);
     }
     let ctx = phugoid::transfer::output_context(
         aircraft,
@@ -519,10 +555,60 @@ pub fn with_feedback(
             .map(|v| units.value_from_si(v, phugoid::units::Dimension::Speed)),
         None,
     );
-    prepared.models =
-        phugoid::control::close_loops(&prepared.models, &law, &ctx).map_err(Failure::of)?;
-    eprintln!("note: {law}");
+    for (label, law) in &sequence {
+        let label = if label.is_empty() {
+            String::new()
+        } else {
+            format!("{label}: ")
+        };
+        prepared.models = control::close_loops(&prepared.models, law, &ctx)
+            .map_err(|e| Failure::input(format!("{label}{e}")))?;
+        eprintln!("note: {label}{law}");
+    }
     Ok(prepared)
+}
+
+/// The laws `--law SPEC` names: a law of the aircraft file, every law of a law file, or
+/// one law of a law file (`FILE#NAME`).
+fn resolve_law(
+    spec: &str,
+    aircraft_file: &std::path::Path,
+) -> Result<Vec<phugoid::control::NamedLaw>, Failure> {
+    use phugoid::control::laws_in_file;
+    let (path, name) = match spec.rsplit_once('#') {
+        Some((p, n)) => (std::path::PathBuf::from(p), Some(n)),
+        None if std::path::Path::new(spec).is_file() => (std::path::PathBuf::from(spec), None),
+        None => (aircraft_file.to_path_buf(), Some(spec)),
+    };
+    let laws = laws_in_file(&path).map_err(Failure::of)?;
+    let Some(name) = name else {
+        if laws.is_empty() {
+            return Err(Failure::input(format!(
+                "--law {spec}: {} has no [control_law.NAME] table",
+                path.display()
+            )));
+        }
+        return Ok(laws);
+    };
+    match laws.iter().find(|l| l.name == name) {
+        Some(l) => Ok(vec![l.clone()]),
+        None => {
+            let known: Vec<&str> = laws.iter().map(|l| l.name.as_str()).collect();
+            let mut msg = format!(
+                "--law {spec}: {} has no control law `{name}`",
+                path.display()
+            );
+            if known.is_empty() {
+                msg.push_str(" (it defines none; a law file's path also works)");
+            } else {
+                msg.push_str(&format!(" (laws: {})", known.join(", ")));
+                if let Some(s) = phugoid::suggest::did_you_mean(name, &known) {
+                    msg.push_str(&format!("; did you mean `{s}`?"));
+                }
+            }
+            Err(Failure::input(msg))
+        }
+    }
 }
 
 /// The domain warnings of the trim the models were linearized at, on stderr.

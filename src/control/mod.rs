@@ -18,123 +18,16 @@
 use nalgebra::DMatrix;
 
 use crate::error::{Classify, ErrorKind};
-use crate::state_space::{Signal, StateSpace};
+use crate::state_space::{Signal, SignalKind, StateSpace};
 use crate::transfer::{OutputContext, output};
 
+mod file;
+mod filter;
 mod parse;
 
-pub use parse::{parse_actuator, parse_feedback};
-
-/// A state-space realization (A, b, c, d) of a SISO filter.
-pub type Realization = (DMatrix<f64>, Vec<f64>, Vec<f64>, f64);
-
-/// A proper SISO filter F(s) = num(s)/den(s), coefficients in descending powers.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Filter {
-    /// Short name, used in the names of the filter's states (`washout`, `lag`, …).
-    pub name: String,
-    /// Numerator, descending powers.
-    pub num: Vec<f64>,
-    /// Denominator, descending powers (leading coefficient non-zero).
-    pub den: Vec<f64>,
-}
-
-impl Filter {
-    /// Washout τs/(τs + 1): passes changes, removes steady values.
-    pub fn washout(tau_s: f64) -> Filter {
-        Filter {
-            name: "washout".into(),
-            num: vec![tau_s, 0.0],
-            den: vec![tau_s, 1.0],
-        }
-    }
-
-    /// First-order lag 1/(τs + 1) (a sensor or a smoothing filter).
-    pub fn lag(tau_s: f64) -> Filter {
-        Filter {
-            name: "lag".into(),
-            num: vec![1.0],
-            den: vec![tau_s, 1.0],
-        }
-    }
-
-    /// Lead–lag (τ₁s + 1)/(τ₂s + 1).
-    pub fn lead_lag(lead_s: f64, lag_s: f64) -> Filter {
-        Filter {
-            name: "lead_lag".into(),
-            num: vec![lead_s, 1.0],
-            den: vec![lag_s, 1.0],
-        }
-    }
-
-    /// Integrator 1/s.
-    pub fn integral() -> Filter {
-        Filter {
-            name: "integral".into(),
-            num: vec![1.0],
-            den: vec![1.0, 0.0],
-        }
-    }
-
-    /// Proportional–integral 1 + 1/(T_i s) = (T_i s + 1)/(T_i s).
-    pub fn pi(integral_time_s: f64) -> Filter {
-        Filter {
-            name: "pi".into(),
-            num: vec![integral_time_s, 1.0],
-            den: vec![integral_time_s, 0.0],
-        }
-    }
-
-    /// Controllable canonical realization (A, b, c, d) of num/den, after normalizing the
-    /// denominator to be monic. Errors if not proper or not finite.
-    pub fn realization(&self) -> Result<Realization, ControlError> {
-        let strip = |p: &[f64]| -> Vec<f64> {
-            let k = p.iter().position(|c| *c != 0.0).unwrap_or(p.len());
-            p[k..].to_vec()
-        };
-        let den = strip(&self.den);
-        let num = strip(&self.num);
-        let bad = |why: &str| ControlError::Filter {
-            filter: self.name.clone(),
-            reason: why.to_string(),
-        };
-        if den.is_empty() {
-            return Err(bad("its denominator is zero"));
-        }
-        if self.num.iter().chain(&self.den).any(|c| !c.is_finite()) {
-            return Err(bad("a coefficient is not finite"));
-        }
-        let n = den.len() - 1;
-        if num.len() > den.len() {
-            return Err(bad(
-                "it is not proper (numerator degree above the denominator's)",
-            ));
-        }
-        let lead = den[0];
-        let a_coef: Vec<f64> = den[1..].iter().map(|c| c / lead).collect();
-        let mut b_num = vec![0.0; n + 1];
-        for (k, c) in num.iter().enumerate() {
-            b_num[n + 1 - num.len() + k] = c / lead;
-        }
-        let d = b_num[0];
-        // c_i = b_{i} − d a_{i} (descending), states x₁ … x_n with ẋ_n = −Σ a x + u.
-        let a = DMatrix::from_fn(n, n, |i, j| {
-            if i + 1 < n {
-                if j == i + 1 { 1.0 } else { 0.0 }
-            } else {
-                -a_coef[n - 1 - j]
-            }
-        });
-        let mut b = vec![0.0; n];
-        if n > 0 {
-            b[n - 1] = 1.0;
-        }
-        let c: Vec<f64> = (0..n)
-            .map(|j| b_num[n - j] - d * a_coef[n - 1 - j])
-            .collect();
-        Ok((a, b, c, d))
-    }
-}
+pub use file::{LawFileError, NamedLaw, laws_in_file, parse_laws};
+pub use filter::{Filter, MAX_PADE_ORDER, Realization};
+pub use parse::{parse_actuator, parse_feedback, parse_interconnect};
 
 /// One feedback path: u_input += gain · F(s) · y_output.
 #[derive(Debug, Clone, PartialEq)]
@@ -156,6 +49,32 @@ pub struct Actuator {
     pub input: String,
     /// Time constant τ (s, or the model's time unit).
     pub time_constant: f64,
+    /// Position and rate limits, in the input's SI unit (rad, rad/s for surfaces). Linear
+    /// analyses (modes, transfer functions, margins) do not apply them; they are checked
+    /// (min < max, rate > 0) and reported with the law.
+    pub limits: ActuatorLimits,
+}
+
+/// Position and rate limits of an actuator (SI units of the input it drives).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ActuatorLimits {
+    /// (min, max) position.
+    pub position: Option<(f64, f64)>,
+    /// Largest |rate|.
+    pub rate: Option<f64>,
+}
+
+/// An interconnect: the command of `from` (its reference and its feedback) also drives
+/// `input`, geared by `gain` (u_cmd,input = r_input + gain · u_cmd,from + …), as the
+/// M2-F2's aileron–rudder interconnect δ_r = −0.423 δ_a of Durham §12.2.4 (eq. 12.40).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Interconnect {
+    /// The input that receives the geared command.
+    pub input: String,
+    /// The reference whose command is geared.
+    pub from: String,
+    /// Gear ratio (input units per `from` unit).
+    pub gain: f64,
 }
 
 /// A control law: feedback paths and actuators, in Durham's convention u = K y + r.
@@ -165,6 +84,24 @@ pub struct Law {
     pub feedback: Vec<Feedback>,
     /// Actuators.
     pub actuators: Vec<Actuator>,
+    /// Interconnects between commands.
+    pub interconnects: Vec<Interconnect>,
+}
+
+impl Law {
+    /// Whether the law has no element.
+    pub fn is_empty(&self) -> bool {
+        self.feedback.is_empty() && self.actuators.is_empty() && self.interconnects.is_empty()
+    }
+
+    /// Every input the law names.
+    fn inputs(&self) -> impl Iterator<Item = &String> {
+        self.feedback
+            .iter()
+            .map(|f| &f.input)
+            .chain(self.actuators.iter().map(|a| &a.input))
+            .chain(self.interconnects.iter().flat_map(|i| [&i.input, &i.from]))
+    }
 }
 
 /// Why a law could not be closed around a model.
@@ -211,7 +148,7 @@ pub enum ControlError {
         det: f64,
     },
     /// The inline actuator could not be parsed.
-    #[error("--actuator {text:?}: {reason}")]
+    #[error("actuator {text:?}: {reason}")]
     ActuatorSyntax {
         /// The text given.
         text: String,
@@ -219,7 +156,7 @@ pub enum ControlError {
         reason: String,
     },
     /// The inline law could not be parsed.
-    #[error("--feedback {text:?}: {reason}")]
+    #[error("control law {text:?}: {reason}")]
     Syntax {
         /// The text given.
         text: String,
@@ -238,7 +175,7 @@ impl Classify for ControlError {
 /// and lateral models, the ones a law applies to).
 pub fn applies_to(law: &Law, ss: &StateSpace) -> bool {
     let has = |name: &str| ss.inputs.iter().any(|s| s.name == name);
-    law.feedback.iter().all(|f| has(&f.input)) && law.actuators.iter().all(|a| has(&a.input))
+    law.inputs().all(|name| has(name))
 }
 
 /// The closed loop of `law` around `ss` (module docs), outputs formed with `ctx`.
@@ -348,6 +285,40 @@ pub fn close_loop(
         }
         gd[(p.input, r)] += p.gain * p.fd;
     }
+    // Interconnects u_cmd,i += g u_cmd,j: u_cmd = H (r + Gc z + Gd y), H = (I − G)⁻¹.
+    let mut g = DMatrix::<f64>::zeros(m, m);
+    for ic in &law.interconnects {
+        let (i, j) = (input_index(&ic.input)?, input_index(&ic.from)?);
+        if !ic.gain.is_finite() || i == j {
+            return Err(ControlError::Invalid(format!(
+                "interconnect {} = {}·{}: {}",
+                ic.input,
+                ic.gain,
+                ic.from,
+                if i == j {
+                    "an input cannot be geared to itself"
+                } else {
+                    "the gear ratio is not finite"
+                }
+            )));
+        }
+        g[(i, j)] += ic.gain;
+    }
+    let h = if law.interconnects.is_empty() {
+        DMatrix::identity(m, m)
+    } else {
+        let ig = DMatrix::identity(m, m) - &g;
+        let det = ig.determinant();
+        if !det.is_finite() || det.abs() < 1e-12 {
+            return Err(ControlError::Invalid(format!(
+                "the interconnects form a loop that cannot be solved (det(I − G) = {det:.3e})"
+            )));
+        }
+        ig.try_inverse()
+            .ok_or_else(|| ControlError::Invalid("the interconnects form a loop".into()))?
+    };
+    let gc = &h * gc;
+    let gd = &h * gd;
     // u = Sa z + P u_cmd, P = I − E (E selects actuated inputs).
     let mut sa = DMatrix::zeros(m, nz);
     let mut pm = DMatrix::identity(m, m);
@@ -367,11 +338,11 @@ pub fn close_loop(
         .try_inverse()
         .ok_or(ControlError::AlgebraicLoop { det })?;
     let ku = &li * (&sa + &pm * &gc + &pm * &gd * &cy);
-    let kr = &li * &pm;
+    let kr = &li * &pm * &h;
     let yz = &cy + &dy * &ku;
     let yr = &dy * &kr;
     let ucz = &gc + &gd * &yz;
-    let ucr = DMatrix::identity(m, m) + &gd * &yr;
+    let ucr = &h + &gd * &yr;
     // Dynamics.
     let mut a = DMatrix::zeros(nz, nz);
     let mut b = DMatrix::zeros(nz, m);
@@ -414,7 +385,7 @@ pub fn close_loop(
     }
     let mut states = ss.states.clone();
     for &(i, _) in &act {
-        states.push(Signal::new(
+        states.push(element_state(
             &format!("{}_actuator", ss.inputs[i].name),
             &ss.inputs[i].unit,
         ));
@@ -427,7 +398,7 @@ pub fn close_loop(
             } else {
                 format!("{base}_{}", k + 1)
             };
-            states.push(Signal::new(&name, &p.signal.unit));
+            states.push(element_state(&name, &p.signal.unit));
         }
     }
     Ok(StateSpace {
@@ -440,6 +411,14 @@ pub fn close_loop(
     })
 }
 
+/// A state of a law element, marked so that `modes` names its root after it.
+fn element_state(name: &str, unit: &str) -> Signal {
+    Signal {
+        kind: SignalKind::ControlElement,
+        ..Signal::new(name, unit)
+    }
+}
+
 /// Close `law` around each of `models` that has the inputs of some of its paths (the
 /// longitudinal paths around the longitudinal model, the lateral around the lateral); a
 /// path or actuator whose input no model has is an error.
@@ -449,12 +428,7 @@ pub fn close_loops(
     ctx: &OutputContext,
 ) -> Result<Vec<StateSpace>, ControlError> {
     let has = |ss: &StateSpace, name: &str| ss.inputs.iter().any(|s| s.name == name);
-    for name in law
-        .feedback
-        .iter()
-        .map(|f| &f.input)
-        .chain(law.actuators.iter().map(|a| &a.input))
-    {
+    for name in law.inputs() {
         if !models.iter().any(|ss| has(ss, name)) {
             return Err(ControlError::UnknownInput {
                 name: name.clone(),
@@ -470,6 +444,16 @@ pub fn close_loops(
                     .join(", "),
             });
         }
+    }
+    if let Some(ic) = law.interconnects.iter().find(|i| {
+        !models
+            .iter()
+            .any(|ss| has(ss, &i.input) && has(ss, &i.from))
+    }) {
+        return Err(ControlError::Invalid(format!(
+            "interconnect {} = {}·{}: no model has both inputs",
+            ic.input, ic.gain, ic.from
+        )));
     }
     models
         .iter()
@@ -487,8 +471,14 @@ pub fn close_loops(
                     .filter(|a| has(ss, &a.input))
                     .cloned()
                     .collect(),
+                interconnects: law
+                    .interconnects
+                    .iter()
+                    .filter(|i| has(ss, &i.input) && has(ss, &i.from))
+                    .cloned()
+                    .collect(),
             };
-            if sub.feedback.is_empty() && sub.actuators.is_empty() {
+            if sub.is_empty() {
                 Ok(ss.clone())
             } else {
                 close_loop(ss, &sub, ctx)
@@ -515,11 +505,25 @@ impl std::fmt::Display for Law {
                 )
             })
             .collect();
-        parts.extend(
-            self.actuators
-                .iter()
-                .map(|a| format!("{} actuator 1/({} s + 1)", a.input, a.time_constant)),
-        );
+        parts.extend(self.actuators.iter().map(|a| {
+            let mut text = format!("{} actuator 1/({} s + 1)", a.input, a.time_constant);
+            if let Some((lo, hi)) = a.limits.position {
+                text.push_str(&format!(", position {lo}..{hi}"));
+            }
+            if let Some(r) = a.limits.rate {
+                text.push_str(&format!(", rate ±{r}/s"));
+            }
+            if a.limits.position.is_some() || a.limits.rate.is_some() {
+                text.push_str(" (limits not applied by linear analyses)");
+            }
+            text
+        }));
+        parts.extend(self.interconnects.iter().map(|i| {
+            format!(
+                "{} += {} {} command (interconnect)",
+                i.input, i.gain, i.from
+            )
+        }));
         write!(
             f,
             "closed loop, u = K y + r (Durham's positive feedback): {}",
@@ -564,52 +568,11 @@ mod tests {
                 filter: None,
             }],
             actuators: vec![],
+            interconnects: vec![],
         };
         let cl = close_loop(&first_order(), &law, &ctx()).unwrap();
         assert_eq!(cl.a[(0, 0)], -2.0);
         assert_eq!(cl.b[(0, 0)], 1.0);
-    }
-
-    #[test]
-    fn realization_matches_the_transfer_function() {
-        // (2s² + 3s + 5)/(s² + 4s + 8) = 2 + (−5s − 11)/(s² + 4s + 8).
-        let f = Filter {
-            name: "f".into(),
-            num: vec![2.0, 3.0, 5.0],
-            den: vec![1.0, 4.0, 8.0],
-        };
-        let (a, b, c, d) = f.realization().unwrap();
-        assert_eq!(d, 2.0);
-        let s = nalgebra::Complex::new(0.3, 1.7);
-        let n = a.nrows();
-        let m = DMatrix::from_fn(n, n, |i, j| {
-            (if i == j {
-                s
-            } else {
-                nalgebra::Complex::new(0.0, 0.0)
-            }) - nalgebra::Complex::new(a[(i, j)], 0.0)
-        });
-        let x = m
-            .lu()
-            .solve(&nalgebra::DVector::from_iterator(
-                n,
-                b.iter().map(|v| nalgebra::Complex::new(*v, 0.0)),
-            ))
-            .unwrap();
-        let g: nalgebra::Complex<f64> = c
-            .iter()
-            .zip(x.iter())
-            .map(|(ci, xi)| xi * *ci)
-            .sum::<nalgebra::Complex<f64>>()
-            + d;
-        let exact = (s * s * 2.0 + s * 3.0 + 5.0) / (s * s + s * 4.0 + 8.0);
-        assert!((g - exact).norm() < 1e-12, "{g} vs {exact}");
-        let bad = Filter {
-            name: "bad".into(),
-            num: vec![1.0, 0.0, 0.0],
-            den: vec![1.0, 1.0],
-        };
-        assert!(bad.realization().is_err());
     }
 
     #[test]
@@ -622,6 +585,7 @@ mod tests {
                 filter: None,
             }],
             actuators: vec![],
+            interconnects: vec![],
         };
         let e = close_loop(&first_order(), &unknown, &ctx()).unwrap_err();
         assert!(matches!(e, ControlError::UnknownInput { .. }));

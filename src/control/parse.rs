@@ -1,9 +1,15 @@
-//! The inline law of `--feedback`: `INPUT = TERM (± TERM)*`, a term being
-//! `[GAIN *] OUTPUT (* FILTER)*` with the filters `washout(T)`, `lag(T)`,
-//! `lead_lag(T1, T2)`, `pi(T)` and `integral` (times in the model's time unit, an optional
-//! trailing `s`). Example: `elevator = 0.222*q`, `rudder = 2*r*washout(1s) - 0.5*beta`.
+//! The inline law of `--feedback` (and of a law file's `feedback` lines):
+//! `INPUT = TERM (± TERM)*`, a term being `[GAIN *] OUTPUT (* FILTER)*` with the filters
+//! `washout(T)`, `lag(T)`, `lead_lag(T1, T2)`, `pi(T)`, `integral`, `second_order(WN, ZETA)`,
+//! `notch(WN, ZETA_ZERO, ZETA_POLE)`, `delay(T[, ORDER])` (Padé, order 2 by default) and
+//! `tf([NUM], [DEN])` (descending powers of s). Times are in the model's time unit (an
+//! optional trailing `s`), frequencies in rad per time unit (optional `rad/s`). Examples:
+//! `elevator = 0.222*q`, `rudder = 2*r*washout(1s) - 0.5*beta`,
+//! `elevator = 0.1*q*tf([1, 2], [1, 4, 8])*delay(0.05s, 3)`.
 
-use super::{Actuator, ControlError, Feedback, Filter};
+use super::{
+    Actuator, ActuatorLimits, ControlError, Feedback, Filter, Interconnect, MAX_PADE_ORDER,
+};
 
 /// The actuator of `--actuator INPUT=T` (T in the model's time unit, an optional trailing
 /// `s`; its sign is checked where the loop is closed).
@@ -23,7 +29,24 @@ pub fn parse_actuator(text: &str) -> Result<Actuator, ControlError> {
     Ok(Actuator {
         input: input.trim().to_string(),
         time_constant,
+        limits: ActuatorLimits::default(),
     })
+}
+
+/// A reference interconnect `INPUT = GAIN*FROM` (e.g. `rudder = -0.423*aileron`).
+pub fn parse_interconnect(text: &str) -> Result<Interconnect, ControlError> {
+    let paths = parse_feedback(text)?;
+    match paths.as_slice() {
+        [p] if p.filter.is_none() => Ok(Interconnect {
+            input: p.input.clone(),
+            from: p.output.clone(),
+            gain: p.gain,
+        }),
+        _ => Err(ControlError::Syntax {
+            text: text.to_string(),
+            reason: "an interconnect is one geared input, INPUT = GAIN*FROM, with no filter".into(),
+        }),
+    }
 }
 
 /// The feedback paths of one inline law.
@@ -104,6 +127,75 @@ fn time(arg: &str) -> Result<f64, String> {
     }
 }
 
+fn rate(arg: &str) -> Result<f64, String> {
+    let a = arg.trim();
+    let a = a.strip_suffix("rad/s").unwrap_or(a).trim();
+    let v: f64 = a
+        .parse()
+        .map_err(|_| format!("`{arg}` is not a frequency (e.g. 10rad/s)"))?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("frequency `{arg}` must be positive"))
+    }
+}
+
+fn damping(arg: &str) -> Result<f64, String> {
+    let v: f64 = arg
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{arg}` is not a damping ratio"))?;
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("damping ratio `{arg}` must be zero or positive"))
+    }
+}
+
+/// `[c, c, …]`: polynomial coefficients, descending powers.
+fn coefficients(arg: &str) -> Result<Vec<f64>, String> {
+    let inner = arg
+        .trim()
+        .strip_prefix('[')
+        .and_then(|a| a.strip_suffix(']'))
+        .ok_or_else(|| format!("`{arg}`: coefficients are written [c1, c2, …]"))?;
+    let c: Vec<f64> = inner
+        .split(',')
+        .map(|c| {
+            c.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("`{}` is not a finite coefficient", c.trim()))
+        })
+        .collect::<Result<_, _>>()?;
+    if c.iter().all(|v| *v == 0.0) {
+        return Err(format!("`{arg}` is the zero polynomial"));
+    }
+    Ok(c)
+}
+
+/// Split at top-level `sep` (outside parentheses and brackets).
+fn split_top(t: &str, sep: char) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut depth = 0i32;
+    let mut cur = String::new();
+    for ch in t.chars() {
+        match ch {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            c if c == sep && depth == 0 => {
+                out.push(std::mem::take(&mut cur));
+                continue;
+            }
+            _ => {}
+        }
+        cur.push(ch);
+    }
+    out.push(cur);
+    out
+}
+
 fn filter(f: &str) -> Result<Filter, String> {
     let (name, args) = match f.split_once('(') {
         Some((n, rest)) => (
@@ -113,10 +205,10 @@ fn filter(f: &str) -> Result<Filter, String> {
         ),
         None => (f.trim(), ""),
     };
-    let args: Vec<&str> = if args.trim().is_empty() {
+    let args: Vec<String> = if args.trim().is_empty() {
         Vec::new()
     } else {
-        args.split(',').collect()
+        split_top(args, ',')
     };
     let want = |k: usize| {
         if args.len() == k {
@@ -129,13 +221,49 @@ fn filter(f: &str) -> Result<Filter, String> {
         }
     };
     match name {
-        "washout" => want(1).and_then(|_| Ok(Filter::washout(time(args[0])?))),
-        "lag" => want(1).and_then(|_| Ok(Filter::lag(time(args[0])?))),
-        "lead_lag" => want(2).and_then(|_| Ok(Filter::lead_lag(time(args[0])?, time(args[1])?))),
-        "pi" => want(1).and_then(|_| Ok(Filter::pi(time(args[0])?))),
+        "washout" => want(1).and_then(|_| Ok(Filter::washout(time(&args[0])?))),
+        "lag" => want(1).and_then(|_| Ok(Filter::lag(time(&args[0])?))),
+        "lead_lag" => want(2).and_then(|_| Ok(Filter::lead_lag(time(&args[0])?, time(&args[1])?))),
+        "pi" => want(1).and_then(|_| Ok(Filter::pi(time(&args[0])?))),
         "integral" => want(0).map(|_| Filter::integral()),
+        "second_order" => {
+            want(2).and_then(|_| Ok(Filter::second_order(rate(&args[0])?, damping(&args[1])?)))
+        }
+        "notch" => want(3).and_then(|_| {
+            Ok(Filter::notch(
+                rate(&args[0])?,
+                damping(&args[1])?,
+                damping(&args[2])?,
+            ))
+        }),
+        "delay" => {
+            let order = match args.len() {
+                1 => 2,
+                2 => args[1]
+                    .trim()
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|n| (1..=MAX_PADE_ORDER).contains(n))
+                    .ok_or_else(|| {
+                        format!(
+                            "Padé order `{}` must be a whole number from 1 to {MAX_PADE_ORDER}",
+                            args[1].trim()
+                        )
+                    })?,
+                k => return Err(format!("`delay` takes 1 or 2 arguments, got {k}")),
+            };
+            Ok(Filter::delay(time(&args[0])?, order))
+        }
+        "tf" => want(2).and_then(|_| {
+            Ok(Filter::transfer(
+                coefficients(&args[0])?,
+                coefficients(&args[1])?,
+            ))
+        }),
         other => Err(format!(
-            "unknown filter `{other}` (washout(T), lag(T), lead_lag(T1, T2), pi(T), integral)"
+            "unknown filter `{other}` (washout(T), lag(T), lead_lag(T1, T2), pi(T), integral, \
+             second_order(WN, ZETA), notch(WN, ZETA_ZERO, ZETA_POLE), delay(T[, ORDER]), \
+             tf([NUM], [DEN]))"
         )),
     }
 }
@@ -144,7 +272,7 @@ fn term(input: &str, sign: f64, t: &str) -> Result<Feedback, String> {
     let mut gain = sign;
     let mut output: Option<String> = None;
     let mut filters: Vec<Filter> = Vec::new();
-    for factor in split_factors(t) {
+    for factor in split_top(t, '*') {
         let f = factor.trim();
         if f.is_empty() {
             return Err(format!("empty factor in `{t}`"));
@@ -178,27 +306,6 @@ fn term(input: &str, sign: f64, t: &str) -> Result<Feedback, String> {
         gain,
         filter,
     })
-}
-
-/// Split at top-level `*`.
-fn split_factors(t: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut depth = 0i32;
-    let mut cur = String::new();
-    for ch in t.chars() {
-        match ch {
-            '(' => depth += 1,
-            ')' => depth -= 1,
-            '*' if depth == 0 => {
-                out.push(std::mem::take(&mut cur));
-                continue;
-            }
-            _ => {}
-        }
-        cur.push(ch);
-    }
-    out.push(cur);
-    out
 }
 
 #[cfg(test)]
@@ -236,8 +343,40 @@ mod tests {
             "elevator = 0.2*q*notch(1)",
             "elevator = 0.2*q +",
             "elevator = inf*q",
+            "elevator = 0.2*q*delay(0.1, 11)",
+            "elevator = 0.2*q*delay(0.1, 1.5)",
+            "elevator = 0.2*q*tf([1], [0, 0])",
+            "elevator = 0.2*q*tf(1, [1, 1])",
+            "elevator = 0.2*q*second_order(-1, 0.7)",
+            "elevator = 0.2*q*notch(10, 0.1)",
         ] {
             assert!(parse_feedback(bad).is_err(), "{bad}");
         }
+    }
+
+    #[test]
+    fn parses_the_higher_order_elements() {
+        let f = parse_feedback("elevator = 0.1*q*tf([1, 2], [1, 4, 8])*delay(0.05s, 3)").unwrap();
+        let flt = f[0].filter.as_ref().unwrap();
+        assert_eq!(flt.name, "tf_delay");
+        // (s + 2)·Padé-3 numerator: degree 4 over degree 5.
+        assert_eq!((flt.num.len(), flt.den.len()), (5, 6));
+        let f = parse_feedback("aileron = 0.5*p*second_order(20rad/s, 0.7)*notch(30, 0.02, 0.5)")
+            .unwrap();
+        assert_eq!(f[0].filter.as_ref().unwrap().den.len(), 5);
+        assert_eq!(
+            parse_feedback("elevator = q*delay(0.1)").unwrap()[0]
+                .filter
+                .as_ref()
+                .unwrap(),
+            &Filter::delay(0.1, 2)
+        );
+        let i = parse_interconnect("rudder = -0.423*aileron").unwrap();
+        assert_eq!(
+            (i.input.as_str(), i.from.as_str(), i.gain),
+            ("rudder", "aileron", -0.423)
+        );
+        assert!(parse_interconnect("rudder = 0.4*aileron*lag(1)").is_err());
+        assert!(parse_interconnect("rudder = 0.4*aileron + p").is_err());
     }
 }

@@ -229,7 +229,12 @@ pub fn analyze(ss: &StateSpace) -> Result<ModalAnalysis, ModesError> {
     for a in 0..modes.len() {
         for b in a + 1..modes.len() {
             let (ka, kb) = (modes[a].kind, modes[b].kind);
-            if ka == kb && !matches!(ka, ModeKind::Unidentified | ModeKind::Integrator) {
+            if ka == kb
+                && !matches!(
+                    ka,
+                    ModeKind::Unidentified | ModeKind::Integrator | ModeKind::ControlElement
+                )
+            {
                 warnings.push(Warning {
                     kind: WarningKind::DuplicateName,
                     message: format!(

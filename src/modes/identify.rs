@@ -22,11 +22,13 @@ struct Shares {
     bank: f64,
     /// Engine states.
     engine: f64,
+    /// The control-law element state carrying the most, and its share.
+    element: Option<(usize, f64)>,
 }
 
 fn shares(participation: &[f64], states: &[Signal]) -> Shares {
     let mut s = Shares::default();
-    for (p, st) in participation.iter().zip(states) {
+    for (k, (p, st)) in participation.iter().zip(states).enumerate() {
         match st.kind {
             SignalKind::AngleOfAttack | SignalKind::NormalVelocity | SignalKind::PitchRate => {
                 s.short_period += p
@@ -43,6 +45,9 @@ fn shares(participation: &[f64], states: &[Signal]) -> Shares {
             SignalKind::RollRate => s.roll += p,
             SignalKind::Bank => s.bank += p,
             SignalKind::EngineState => s.engine += p,
+            SignalKind::ControlElement if s.element.is_none_or(|(_, q)| *p > q) => {
+                s.element = Some((k, *p));
+            }
             _ => {}
         }
     }
@@ -69,9 +74,11 @@ pub const SINGLE_SHARE: f64 = 0.5;
 /// - failing those, a lateral fallback for high α in body axes, where body p and r share
 ///   the stability-axis motions: an oscillation whose lateral states carry ≥ 90%, with β, v,
 ///   r ≥ 40% and more than p and φ, is the Dutch roll; a real root whose lateral states
-///   carry ≥ 90% is the roll if p outweighs r, else the spiral.
+///   carry ≥ 90% is the roll if p outweighs r, else the spiral;
+/// - failing all, a root carried > 50% by one state of a control-law element (an actuator,
+///   filter or integrator added by closing a loop) is named after that element.
 ///
-/// Returns the kind and, for an integrator, the index of the integrated state.
+/// Returns the kind and, for an integrator or an element, the index of its state.
 pub fn identify(
     oscillatory: bool,
     zero_root: bool,
@@ -140,6 +147,14 @@ pub fn identify(
     } else {
         ModeKind::Unidentified
     };
+    // A root that no airframe rule names and that one element state of a closed loop
+    // carries by more than half is that element's (an actuator lag, a filter, a PI root).
+    if kind == ModeKind::Unidentified
+        && let Some((k, p)) = s.element
+        && p > SINGLE_SHARE
+    {
+        return (ModeKind::ControlElement, Some(k));
+    }
     (kind, None)
 }
 

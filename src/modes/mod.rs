@@ -176,6 +176,9 @@ pub enum ModeKind {
     Integrator,
     /// Real root carried by an engine state: the engine's lag (e.g. the F-16's power lag).
     EngineLag,
+    /// A root carried by a state of a control-law element (an actuator, filter or
+    /// integrator of a closed loop), named after the element.
+    ControlElement,
     /// No group of states carries a clear majority of the mode.
     Unidentified,
 }
@@ -196,6 +199,7 @@ impl ModeKind {
             ModeKind::RollSpiral => "coupled roll-spiral",
             ModeKind::Integrator => "integrator",
             ModeKind::EngineLag => "engine lag",
+            ModeKind::ControlElement => "law element",
             ModeKind::Unidentified => "unidentified",
         }
     }
@@ -358,7 +362,8 @@ pub struct Mode {
     pub oscillatory: bool,
     /// Identified kind.
     pub kind: ModeKind,
-    /// For [`ModeKind::Integrator`]: the state it integrates.
+    /// For [`ModeKind::Integrator`]: the state it integrates; for
+    /// [`ModeKind::ControlElement`]: the element's state.
     pub integrates: Option<String>,
     /// Metrics.
     pub metrics: ModeMetrics,
@@ -375,6 +380,7 @@ impl Mode {
     pub fn name(&self) -> String {
         match (&self.kind, &self.integrates) {
             (ModeKind::Integrator, Some(s)) => format!("integrator ({s})"),
+            (ModeKind::ControlElement, Some(s)) => format!("law element ({s})"),
             (k, _) => k.label().to_string(),
         }
     }

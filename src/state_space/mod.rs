@@ -79,6 +79,9 @@ pub enum SignalKind {
     YawControl,
     /// Thrust control δ_T (throttle).
     ThrustControl,
+    /// A state of a control-law element (actuator, filter, integrator) added by closing a
+    /// loop around the airframe.
+    ControlElement,
     /// Anything else.
     Other,
 }

@@ -170,16 +170,20 @@ fn generate(dir: &Path, name: &str) -> Result<(), String> {
                 let line = format!("# {}\n", "x".repeat(77));
                 base + &line.repeat(50_000_000 / line.len())
             }
-            "big50mb_string" => base
-                .lines()
-                .map(|l| {
-                    if l.starts_with("description =") {
-                        format!("description = \"{}\"\n", "x".repeat(50_000_000))
-                    } else {
-                        format!("{l}\n")
-                    }
-                })
-                .collect(),
+            "big50mb_string" => {
+                // The top-level description only (the laws have descriptions too).
+                let mut done = false;
+                base.lines()
+                    .map(|l| {
+                        if !done && l.starts_with("description =") {
+                            done = true;
+                            format!("description = \"{}\"\n", "x".repeat(50_000_000))
+                        } else {
+                            format!("{l}\n")
+                        }
+                    })
+                    .collect()
+            }
             _ => return Err(format!("unknown generator {name}")),
         }
     };

@@ -35,6 +35,7 @@ fn law(text: &str) -> Law {
     Law {
         feedback: parse_feedback(text).unwrap(),
         actuators: vec![],
+        interconnects: vec![],
     }
 }
 
@@ -149,6 +150,7 @@ fn m2f2_roll_rate_to_the_aileron_rudder_interconnect() {
                 filter: None,
             }],
             actuators: vec![],
+            interconnects: vec![],
         };
         let cl = control::close_loop(&ari, &l, &ctx()).unwrap();
         let mut r = phugoid::eigen::eigenvalues(&cl.a).unwrap();
@@ -238,6 +240,7 @@ fn an_algebraic_loop_is_a_located_error() {
             filter: None,
         }],
         actuators: vec![],
+        interconnects: vec![],
     };
     let err = control::close_loop(&long, &l, &c).unwrap_err();
     assert!(err.to_string().contains("algebraic loop"), "{err}");
@@ -246,6 +249,7 @@ fn an_algebraic_loop_is_a_located_error() {
     with_act.actuators.push(control::Actuator {
         input: "elevator".into(),
         time_constant: 0.05,
+        limits: Default::default(),
     });
     let cl = control::close_loop(&long, &with_act, &c).unwrap();
     assert_eq!(cl.states.last().unwrap().name, "elevator_actuator");
