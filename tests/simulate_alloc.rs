@@ -1,20 +1,29 @@
 //! A step of the 6-DOF integration allocates nothing: with a counting global allocator, a
 //! run of 2000 steps allocates exactly as often as a run of 1000 (the work arrays are
-//! allocated once per run), for both integrators and every Earth model.
+//! allocated once per run), for both integrators and every Earth model. Only the test's own
+//! thread is counted: the harness's main thread may allocate meanwhile (it did once, on a
+//! loaded machine).
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use phugoid::aircraft;
 use phugoid::simulate::integrate::{Dopri5Options, Integrator, Rk4Options, integrate};
 use phugoid::simulate::{Atmosphere, EarthModel, Ellipsoid, Flat, RigidBodySystem, Sphere, Wind};
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // `try_with`: the thread-local may be gone while a thread shuts down.
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -52,10 +61,10 @@ fn integration_steps_do_not_allocate() {
             }),
         ] {
             let count = |duration: f64| {
-                let before = ALLOCATIONS.load(Ordering::Relaxed);
+                let before = allocations();
                 let r =
                     integrate(&sys, &integrator, 0.0, &x0, duration, duration, |_, _| {}).unwrap();
-                (ALLOCATIONS.load(Ordering::Relaxed) - before, r.stats.steps)
+                (allocations() - before, r.stats.steps)
             };
             count(0.1); // warm-up: one-time statics such as the atmosphere's layer table
             let (a1, s1) = count(1.0);

@@ -263,6 +263,42 @@ pub fn locate(text: &str, path: &[&str]) -> Option<Range<usize>> {
     span_of(doc.get_ref(), path)
 }
 
+/// A located error at a key path of TOML text (the deepest existing table when the key is
+/// missing), for modules that validate their own tables of an aircraft file.
+pub fn error_at(
+    path: &str,
+    text: &str,
+    key_path: &[&str],
+    message: impl Into<String>,
+) -> LoadError {
+    LoadError::Invalid(Box::new(Diagnostic::at(
+        path,
+        text,
+        locate(text, key_path),
+        message,
+    )))
+}
+
+/// The text of a file; a read failure is [`LoadError::Io`].
+pub fn read_text(path: &std::path::Path) -> Result<String, LoadError> {
+    std::fs::read_to_string(path).map_err(|source| LoadError::Io {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
+/// TOML text parsed as a table; invalid TOML is a located error.
+pub fn parse_table(path: &str, text: &str) -> Result<toml::Table, LoadError> {
+    text.parse::<toml::Table>().map_err(|e| {
+        LoadError::Invalid(Box::new(Diagnostic::at(
+            path,
+            text,
+            e.span(),
+            format!("invalid TOML: {}", e.message().trim_end()),
+        )))
+    })
+}
+
 /// Read and validate an aircraft file.
 ///
 /// ```
@@ -277,10 +313,7 @@ pub fn locate(text: &str, path: &[&str]) -> Option<Range<usize>> {
 /// assert!((d.reference.airspeed_m_s / FOOT - 446.6).abs() < 0.05);
 /// ```
 pub fn load(path: &std::path::Path) -> Result<Aircraft, LoadError> {
-    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
+    let text = read_text(path)?;
     parse(&path.display().to_string(), &text)
 }
 

@@ -352,7 +352,28 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         if args.margins {
             freq::log_grid(lo, hi, 2).map_err(Failure::input)?;
             for f in &fns {
-                margins.push(freq::margins(f, args.loop_gain, lo, hi).map_err(Failure::input)?);
+                let mut m = freq::margins(f, args.loop_gain, lo, hi).map_err(Failure::input)?;
+                let input = ss.inputs.iter().position(|s| s.name == f.input.name);
+                let out = outputs.iter().find(|o| o.signal.name == f.output.name);
+                if let (Some(j), Some(o)) = (input, out) {
+                    let closed = transfer::nyquist::closed_loop_poles(ss, j, o, args.loop_gain)
+                        .map_err(Failure::analysis)?;
+                    let st = transfer::nyquist::loop_stability(f, args.loop_gain, &closed);
+                    if !st.agrees {
+                        eprintln!(
+                            "warning: {}/{}: the Nyquist count ({}) and the closed-loop \
+                             eigenvalues (Z = {}, P = {}) do not satisfy Z = N + P",
+                            f.output.name,
+                            f.input.name,
+                            st.encirclements
+                                .map_or("none".to_string(), |n| n.to_string()),
+                            st.closed_loop_unstable,
+                            st.open_loop_unstable
+                        );
+                    }
+                    m.stability = Some(st);
+                }
+                margins.push(m);
             }
             tables[4].push(phugoid::report::transfer::margins_table(
                 &ss.name,

@@ -18,7 +18,7 @@
 use toml::{Table, Value};
 
 use super::{Actuator, ActuatorLimits, Law, parse_feedback, parse_interconnect};
-use crate::aircraft::{Diagnostic, locate};
+use crate::aircraft::{Diagnostic, LoadError, error_at, locate, parse_table, read_text};
 use crate::suggest::did_you_mean;
 use crate::units::parse_in_unit;
 
@@ -37,29 +37,6 @@ pub struct NamedLaw {
     pub law: Law,
 }
 
-/// Why a law file could not be read.
-#[derive(Debug, thiserror::Error)]
-pub enum LawFileError {
-    /// The file could not be read.
-    #[error("cannot read {path}: {source}")]
-    Io {
-        /// The path as given.
-        path: String,
-        /// The operating-system error.
-        #[source]
-        source: std::io::Error,
-    },
-    /// The content is invalid.
-    #[error("{0}")]
-    Invalid(Box<Diagnostic>),
-}
-
-impl crate::error::Classify for LawFileError {
-    fn kind(&self) -> crate::error::ErrorKind {
-        crate::error::ErrorKind::Input
-    }
-}
-
 /// Keys of a `[control_law.NAME]` table.
 const KEYS: [&str; 6] = [
     "description",
@@ -73,11 +50,8 @@ const KEYS: [&str; 6] = [
 const ACTUATOR_KEYS: [&str; 4] = ["time_constant", "min", "max", "rate_limit"];
 
 /// Read every law of a file, in the order the file writes them.
-pub fn laws_in_file(path: &std::path::Path) -> Result<Vec<NamedLaw>, LawFileError> {
-    let text = std::fs::read_to_string(path).map_err(|source| LawFileError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
+pub fn laws_in_file(path: &std::path::Path) -> Result<Vec<NamedLaw>, LoadError> {
+    let text = read_text(path)?;
     parse_laws(&path.display().to_string(), &text)
 }
 
@@ -87,16 +61,11 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn err(&self, key_path: &[&str], message: impl Into<String>) -> LawFileError {
-        LawFileError::Invalid(Box::new(Diagnostic::at(
-            self.path,
-            self.text,
-            locate(self.text, key_path),
-            message,
-        )))
+    fn err(&self, key_path: &[&str], message: impl Into<String>) -> LoadError {
+        error_at(self.path, self.text, key_path, message)
     }
 
-    fn unknown_keys(&self, table: &Table, at: &[&str], keys: &[&str]) -> Result<(), LawFileError> {
+    fn unknown_keys(&self, table: &Table, at: &[&str], keys: &[&str]) -> Result<(), LoadError> {
         for k in table.keys() {
             if !keys.contains(&k.as_str()) {
                 let mut p = at.to_vec();
@@ -112,7 +81,7 @@ impl Ctx<'_> {
                     Some(s) => e.with_help(format!("did you mean `{s}`?")),
                     None => e.with_help(format!("valid keys: {}", keys.join(", "))),
                 };
-                return Err(LawFileError::Invalid(Box::new(e)));
+                return Err(LoadError::Invalid(Box::new(e)));
             }
         }
         Ok(())
@@ -121,16 +90,9 @@ impl Ctx<'_> {
 
 /// Parse the `[control_law.*]` tables of file text (`path` is used in messages only); a
 /// file with no `control_law` table gives an empty list.
-pub fn parse_laws(path: &str, text: &str) -> Result<Vec<NamedLaw>, LawFileError> {
+pub fn parse_laws(path: &str, text: &str) -> Result<Vec<NamedLaw>, LoadError> {
     let ctx = Ctx { path, text };
-    let doc: Table = text.parse::<Table>().map_err(|e| {
-        LawFileError::Invalid(Box::new(Diagnostic::at(
-            path,
-            text,
-            e.span(),
-            format!("invalid TOML: {}", e.message().trim_end()),
-        )))
-    })?;
+    let doc = parse_table(path, text)?;
     let Some(all) = doc.get("control_law") else {
         return Ok(Vec::new());
     };
@@ -155,7 +117,7 @@ pub fn parse_laws(path: &str, text: &str) -> Result<Vec<NamedLaw>, LawFileError>
         .collect()
 }
 
-fn string(ctx: &Ctx, t: &Table, at: &[&str], key: &str) -> Result<Option<String>, LawFileError> {
+fn string(ctx: &Ctx, t: &Table, at: &[&str], key: &str) -> Result<Option<String>, LoadError> {
     match t.get(key) {
         None => Ok(None),
         Some(Value::String(s)) => Ok(Some(s.clone())),
@@ -163,12 +125,7 @@ fn string(ctx: &Ctx, t: &Table, at: &[&str], key: &str) -> Result<Option<String>
     }
 }
 
-fn lines<'t>(
-    ctx: &Ctx,
-    t: &'t Table,
-    at: &[&str],
-    key: &str,
-) -> Result<Vec<&'t str>, LawFileError> {
+fn lines<'t>(ctx: &Ctx, t: &'t Table, at: &[&str], key: &str) -> Result<Vec<&'t str>, LoadError> {
     match t.get(key) {
         None => Ok(Vec::new()),
         Some(Value::Array(items)) => items
@@ -196,7 +153,7 @@ fn quantity(
     at: &[&str],
     key: &str,
     unit: &str,
-) -> Result<Option<f64>, LawFileError> {
+) -> Result<Option<f64>, LoadError> {
     let here = [at, &[key]].concat();
     let v = match t.get(key) {
         None => return Ok(None),
@@ -216,7 +173,7 @@ fn quantity(
     }
 }
 
-fn one_law(ctx: &Ctx, name: &str, value: &Value) -> Result<NamedLaw, LawFileError> {
+fn one_law(ctx: &Ctx, name: &str, value: &Value) -> Result<NamedLaw, LoadError> {
     let at = ["control_law", name];
     let Value::Table(t) = value else {
         return Err(ctx.err(&at, format!("`control_law.{name}` must be a table")));
@@ -299,7 +256,7 @@ fn one_law(ctx: &Ctx, name: &str, value: &Value) -> Result<NamedLaw, LawFileErro
     })
 }
 
-fn actuator(ctx: &Ctx, law: &str, input: &str, value: &Value) -> Result<Actuator, LawFileError> {
+fn actuator(ctx: &Ctx, law: &str, input: &str, value: &Value) -> Result<Actuator, LoadError> {
     let at = ["control_law", law, "actuator", input];
     let Value::Table(t) = value else {
         return Err(ctx.err(

@@ -25,7 +25,7 @@ mod file;
 mod filter;
 mod parse;
 
-pub use file::{LawFileError, NamedLaw, laws_in_file, parse_laws};
+pub use file::{NamedLaw, laws_in_file, parse_laws};
 pub use filter::{Filter, MAX_PADE_ORDER, Realization};
 pub use parse::{parse_actuator, parse_feedback, parse_interconnect};
 

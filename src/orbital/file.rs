@@ -6,33 +6,11 @@ use crate::choice::Choice;
 use toml::{Table, Value};
 
 use super::{DEFAULT_EARTH_RADIUS_M, DEFAULT_SURFACE_GRAVITY_M_S2, ThrustLaw, Vehicle};
-use crate::aircraft::{Diagnostic, locate};
 use crate::atmosphere::AtmosphereModel;
 use crate::units::{Dimension, UnitSystem};
 
-/// Why an orbital vehicle could not be read.
-#[derive(Debug, thiserror::Error)]
-pub enum FileError {
-    /// The file could not be read.
-    #[error("cannot read {path}: {source}")]
-    Io {
-        /// The path as given.
-        path: String,
-        /// The operating-system error.
-        #[source]
-        source: std::io::Error,
-    },
-    /// The content is invalid.
-    #[error("{0}")]
-    Invalid(Box<Diagnostic>),
-}
-
-impl crate::error::Classify for FileError {
-    fn kind(&self) -> crate::error::ErrorKind {
-        use crate::error::ErrorKind;
-        ErrorKind::Input
-    }
-}
+/// Why an orbital vehicle could not be read: the aircraft file's error, located.
+pub type FileError = crate::aircraft::LoadError;
 
 /// Keys of `[orbital]`.
 const KEYS: [&str; 17] = [
@@ -68,10 +46,7 @@ const TOP_KEYS: [&str; 4] = ["name", "description", "source", "units"];
 
 /// Read and validate the `[orbital]` vehicle of an aircraft file.
 pub fn load(path: &std::path::Path) -> Result<Vehicle, FileError> {
-    let text = std::fs::read_to_string(path).map_err(|source| FileError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
+    let text = crate::aircraft::read_text(path)?;
     parse(&path.display().to_string(), &text)
 }
 
@@ -82,12 +57,7 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn err(&self, key_path: &[&str], message: impl Into<String>) -> FileError {
-        FileError::Invalid(Box::new(Diagnostic::at(
-            self.path,
-            self.text,
-            locate(self.text, key_path),
-            message,
-        )))
+        crate::aircraft::error_at(self.path, self.text, key_path, message)
     }
 }
 
@@ -119,14 +89,7 @@ fn suggest<'k>(word: &str, keys: &[&'k str]) -> Option<&'k str> {
 /// Parse aircraft-file text; `path` is used in messages only.
 pub fn parse(path: &str, text: &str) -> Result<Vehicle, FileError> {
     let ctx = Ctx { path, text };
-    let doc: Table = text.parse::<Table>().map_err(|e| {
-        FileError::Invalid(Box::new(Diagnostic::at(
-            path,
-            text,
-            e.span(),
-            format!("invalid TOML: {}", e.message().trim_end()),
-        )))
-    })?;
+    let doc: Table = crate::aircraft::parse_table(path, text)?;
     let name = match doc.get("name") {
         Some(Value::String(s)) => s.clone(),
         Some(_) => return Err(ctx.err(&["name"], "`name` must be a string")),

@@ -347,10 +347,16 @@ pub fn margins_table(model: &str, time_unit: &str, margins: &[freq::Margins]) ->
             &pc,
             "phase_margin_deg",
             &gc,
+            "closed_loop",
+            "rhp_poles_open_loop",
+            "rhp_poles_closed_loop",
+            "encirclements",
         ],
     );
     let opt = |x: Option<f64>| x.map_or(Value::Empty, Value::Number);
     for m in margins {
+        let st = m.stability.as_ref();
+        let count = |x: Option<usize>| x.map_or(Value::Empty, |v| Value::Number(v as f64));
         t.rows.push(vec![
             model.into(),
             m.input.name.as_str().into(),
@@ -360,6 +366,20 @@ pub fn margins_table(model: &str, time_unit: &str, margins: &[freq::Margins]) ->
             opt(m.phase_crossover),
             opt(m.phase_margin_deg),
             opt(m.gain_crossover),
+            st.map_or(Value::Empty, |s| {
+                if s.stable {
+                    "stable"
+                } else if s.closed_loop_marginal > 0 {
+                    "marginal"
+                } else {
+                    "unstable"
+                }
+                .into()
+            }),
+            count(st.map(|s| s.open_loop_unstable)),
+            count(st.map(|s| s.closed_loop_unstable)),
+            st.and_then(|s| s.encirclements)
+                .map_or(Value::Empty, |n| Value::Number(n as f64)),
         ]);
     }
     t

@@ -51,6 +51,9 @@ pub struct Margins {
     pub gain_crossover: Option<f64>,
     /// Every crossover found, by frequency.
     pub crossovers: Vec<Crossover>,
+    /// Closed-loop stability by eigenvalues and by the Nyquist criterion
+    /// ([`super::nyquist`]), when the caller had the state-space model to form it.
+    pub stability: Option<super::nyquist::LoopStability>,
 }
 
 fn wrap180(x: f64) -> f64 {
@@ -144,6 +147,7 @@ pub fn margins(f: &TransferFunction, k: f64, min: f64, max: f64) -> Result<Margi
         phase_margin_deg: pm.map(|x| x.0),
         gain_crossover: pm.map(|x| x.1),
         crossovers,
+        stability: None,
     })
 }
 

@@ -23,6 +23,7 @@ pub mod faddeev;
 pub mod freq;
 pub mod margins;
 pub mod minimal;
+pub mod nyquist;
 pub mod outputs;
 pub mod poly;
 mod select;

@@ -19,6 +19,7 @@ mod linearize_a4;
 mod margins;
 mod modes;
 mod modes_cli;
+mod nyquist;
 mod orbital;
 mod orbital_cli;
 mod plot;

@@ -183,7 +183,7 @@ fn bode_margins_and_response_csv_columns() {
     ]);
     assert_eq!(code, 0);
     assert!(out.starts_with(
-        "model,input,output,loop_gain,gain_margin_db,phase_crossover_rad_s,phase_margin_deg,gain_crossover_rad_s\n"
+        "model,input,output,loop_gain,gain_margin_db,phase_crossover_rad_s,phase_margin_deg,gain_crossover_rad_s,closed_loop,rhp_poles_open_loop,rhp_poles_closed_loop,encirclements\n"
     ));
     let (code, out, err) = run(&[
         "transfer",
