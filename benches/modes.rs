@@ -22,6 +22,7 @@ fn longitudinal(a: DMatrix<f64>) -> StateSpace {
         a,
         b: DMatrix::zeros(4, 0),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     }
 }
 

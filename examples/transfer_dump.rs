@@ -37,6 +37,7 @@ fn one(s: &System) -> Result<serde_json::Value, String> {
         a: DMatrix::from_fn(n, n, |i, j| s.a[i][j]),
         b: DMatrix::from_column_slice(n, 1, &s.b),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let out = Output {
         signal: Signal::new("y", "1"),

@@ -150,6 +150,7 @@ fn a4() -> StateSpace {
         ),
         b: DMatrix::from_row_slice(4, 2, &[20.5, 0.0, 0.0, -1.66e-4, 0.0, -12.8, 0.0, 0.0]),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     }
 }
 
@@ -176,6 +177,7 @@ fn random_siso(n: usize) -> (StateSpace, Output) {
         a,
         b,
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let out = Output {
         signal: Signal::new("y", "1"),

@@ -296,4 +296,16 @@ pub struct StateSpaceSchema {
     pub b: Vec<Vec<f64>>,
     #[serde(default)]
     pub time_unit: Option<String>,
+    /// names of the outputs y = C x + D u (optional; with `C`)
+    #[serde(default)]
+    pub outputs: Option<Vec<String>>,
+    /// units of the outputs, one per output
+    #[serde(default)]
+    pub output_units: Option<Vec<String>>,
+    /// output matrix, p × n
+    #[serde(default, rename = "C")]
+    pub c: Option<Vec<Vec<f64>>>,
+    /// feedthrough matrix, p × m (default zeros)
+    #[serde(default, rename = "D")]
+    pub d: Option<Vec<Vec<f64>>>,
 }

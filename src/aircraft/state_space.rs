@@ -1,9 +1,9 @@
-//! Loading `[state_space.NAME]` models: named, unit-labelled states and inputs and the A and
-//! B matrices, checked for shape and finiteness.
+//! Loading `[state_space.NAME]` models: named, unit-labelled states, inputs and (optionally)
+//! outputs, and the A, B, C and D matrices, checked for shape and finiteness.
 
 use nalgebra::DMatrix;
 
-use crate::state_space::{Signal, StateSpace};
+use crate::state_space::{OutputRow, Signal, StateSpace};
 
 use super::context::{Checked, Context};
 use super::schema;
@@ -90,6 +90,7 @@ impl Context<'_> {
                 "A must be square, n × n with n = number of states",
             )?;
             let b = self.matrix(&at("B"), &m.b, n, nu, "B must be n × m (states × inputs)")?;
+            let outputs = self.outputs(&name, &m, n, nu)?;
             out.push(StateSpace {
                 name: name.clone(),
                 states: m
@@ -107,9 +108,83 @@ impl Context<'_> {
                 a,
                 b,
                 time_unit: m.time_unit.unwrap_or_else(|| "s".to_string()),
+                outputs,
             });
         }
         Ok(out)
+    }
+
+    /// The named outputs y = C x + D u of a model: `outputs`, `output_units`, `C` (p × n)
+    /// and `D` (p × m, zeros when absent), all or none.
+    fn outputs(
+        &self,
+        name: &str,
+        m: &schema::StateSpaceSchema,
+        n: usize,
+        nu: usize,
+    ) -> Checked<Vec<OutputRow>> {
+        let at = |key: &'static str| -> [&str; 3] { ["state_space", name, key] };
+        let (names, c) = match (&m.outputs, &m.c) {
+            (None, None) => {
+                for (key, given) in [
+                    ("output_units", m.output_units.is_some()),
+                    ("D", m.d.is_some()),
+                ] {
+                    if given {
+                        return Err(
+                            self.error_at(&at(key), format!("`{key}` needs `outputs` and `C`"))
+                        );
+                    }
+                }
+                return Ok(Vec::new());
+            }
+            (Some(_), None) => {
+                return Err(self.error_at(
+                    &at("outputs"),
+                    "`outputs` needs `C`, the p × n output matrix",
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(self.error_at(&at("C"), "`C` needs `outputs`, one name per row"));
+            }
+            (Some(o), Some(c)) => (o, c),
+        };
+        let p = names.len();
+        let units = m.output_units.clone().unwrap_or_default();
+        if units.len() != p {
+            return Err(self.error_at(
+                &at("output_units"),
+                format!("{} output units given for {p} outputs", units.len()),
+            ));
+        }
+        for (k, o) in names.iter().enumerate() {
+            if names[..k].contains(o) || m.states.contains(o) || m.inputs.contains(o) {
+                return Err(self.error_at(
+                    &at("outputs"),
+                    format!("output `{o}` is named twice (outputs, states and inputs must differ)"),
+                ));
+            }
+        }
+        for u in &units {
+            if crate::units::check_unit_label(u).is_err() {
+                return Err(self.error_at(
+                    &at("output_units"),
+                    format!("unknown unit `{u}` in output_units"),
+                ));
+            }
+        }
+        let c = self.matrix(&at("C"), c, p, n, "C must be p × n (outputs × states)")?;
+        let d = match &m.d {
+            Some(d) => self.matrix(&at("D"), d, p, nu, "D must be p × m (outputs × inputs)")?,
+            None => DMatrix::zeros(p, nu),
+        };
+        Ok((0..p)
+            .map(|i| OutputRow {
+                signal: Signal::new(&names[i], &units[i]),
+                c: c.row(i).iter().copied().collect(),
+                d: d.row(i).iter().copied().collect(),
+            })
+            .collect())
     }
 
     pub(super) fn matrix(

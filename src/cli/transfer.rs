@@ -232,7 +232,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         }
         let inputs = transfer::select_inputs(m, &names).map_err(Failure::of)?;
         let outputs = if args.output.is_empty() {
-            transfer::state_outputs(m)
+            transfer::select_outputs(m, &[], &ctx).map_err(Failure::of)?
         } else {
             let mut outs = Vec::new();
             for (k, n) in args.output.iter().enumerate() {

@@ -18,7 +18,7 @@
 use nalgebra::DMatrix;
 
 use crate::error::{Classify, ErrorKind};
-use crate::state_space::{Signal, SignalKind, StateSpace};
+use crate::state_space::{OutputRow, Signal, SignalKind, StateSpace};
 use crate::transfer::{OutputContext, output};
 
 mod file;
@@ -401,6 +401,23 @@ pub fn close_loop(
             states.push(element_state(&name, &p.signal.unit));
         }
     }
+    // The model's own outputs y = C x + D u, with u = Ku z + Kr r: (C 0 + D Ku) z + D Kr r.
+    let outputs = ss
+        .outputs
+        .iter()
+        .map(|o| {
+            let d = DMatrix::from_row_slice(1, m, &o.d);
+            let dz = &d * &ku;
+            let dr = &d * &kr;
+            OutputRow {
+                signal: o.signal.clone(),
+                c: (0..nz)
+                    .map(|j| dz[(0, j)] + if j < n { o.c[j] } else { 0.0 })
+                    .collect(),
+                d: dr.iter().copied().collect(),
+            }
+        })
+        .collect();
     Ok(StateSpace {
         name: ss.name.clone(),
         states,
@@ -408,6 +425,7 @@ pub fn close_loop(
         a,
         b,
         time_unit: ss.time_unit.clone(),
+        outputs,
     })
 }
 
@@ -554,6 +572,7 @@ mod tests {
             a: DMatrix::from_element(1, 1, -1.0),
             b: DMatrix::from_element(1, 1, 1.0),
             time_unit: "s".into(),
+            outputs: Vec::new(),
         }
     }
 

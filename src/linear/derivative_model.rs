@@ -311,6 +311,7 @@ pub fn linearize(ac: &DerivativeAircraft) -> Result<LinearModels, LinearizeError
         a: a_long,
         b: b_long,
         time_unit: "s".to_string(),
+        outputs: Vec::new(),
     };
 
     // Eqs. 8.12a–d.
@@ -366,6 +367,7 @@ pub fn linearize(ac: &DerivativeAircraft) -> Result<LinearModels, LinearizeError
         a: a_lat,
         b: b_lat,
         time_unit: "s".to_string(),
+        outputs: Vec::new(),
     };
     Ok(LinearModels {
         longitudinal,
@@ -491,6 +493,7 @@ pub fn nondimensional_models(ac: &DerivativeAircraft) -> Result<LinearModels, Li
         a: a_long,
         b: b_long,
         time_unit: "t_hat".to_string(),
+        outputs: Vec::new(),
     };
 
     // 8.14a–d.
@@ -544,6 +547,7 @@ pub fn nondimensional_models(ac: &DerivativeAircraft) -> Result<LinearModels, Li
         a: a_lat,
         b: b_lat,
         time_unit: "t_hat".to_string(),
+        outputs: Vec::new(),
     };
     Ok(LinearModels {
         longitudinal,

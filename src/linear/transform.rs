@@ -185,6 +185,17 @@ pub fn without_ignorable_states(ss: &StateSpace) -> (StateSpace, Vec<String>) {
         a: DMatrix::from_fn(keep.len(), keep.len(), |i, j| ss.a[(keep[i], keep[j])]),
         b: DMatrix::from_fn(keep.len(), ss.b.ncols(), |i, j| ss.b[(keep[i], j)]),
         time_unit: ss.time_unit.clone(),
+        // The model's outputs that do not read a removed state, restricted to those kept.
+        outputs: ss
+            .outputs
+            .iter()
+            .filter(|o| (0..ss.n_states()).all(|i| keep.contains(&i) || o.c[i] == 0.0))
+            .map(|o| crate::state_space::OutputRow {
+                signal: o.signal.clone(),
+                c: keep.iter().map(|&i| o.c[i]).collect(),
+                d: o.d.clone(),
+            })
+            .collect(),
     };
     (reduced, removed)
 }

@@ -450,6 +450,7 @@ mod tests {
             a: DMatrix::from_row_slice(2, 2, &[-1.0, 1.0, 0.0, -1.0]),
             b: DMatrix::zeros(2, 0),
             time_unit: "s".into(),
+            outputs: Vec::new(),
         };
         let a = analyze(&ss).unwrap();
         assert!(a.warnings.iter().any(|w| w.kind == WarningKind::Defective));

@@ -139,6 +139,21 @@ pub struct StateSpace {
     /// Time unit of the model: `s` for dimensional models, `t_hat` (t / (c̄/2V)) for
     /// Durham's non-dimensional form.
     pub time_unit: String,
+    /// Named outputs y = C x + D u that come with the model (the `C` and `D` of a
+    /// state-space file, carried through closed loops); the derived outputs (γ, n_z, ḣ, …)
+    /// are formed on demand by `transfer::output` and are not listed here.
+    pub outputs: Vec<OutputRow>,
+}
+
+/// One named output y = c x + d u of a [`StateSpace`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputRow {
+    /// Name, unit and kind.
+    pub signal: Signal,
+    /// Row of C (one entry per state).
+    pub c: Vec<f64>,
+    /// Row of D (one entry per input).
+    pub d: Vec<f64>,
 }
 
 impl StateSpace {
@@ -168,6 +183,18 @@ impl StateSpace {
             a: t * &self.a * t_inv,
             b: t * &self.b,
             time_unit: self.time_unit.clone(),
+            // y = C x = (C T⁻¹) x'.
+            outputs: self
+                .outputs
+                .iter()
+                .map(|o| OutputRow {
+                    signal: o.signal.clone(),
+                    c: (0..t_inv.ncols())
+                        .map(|j| (0..o.c.len()).map(|i| o.c[i] * t_inv[(i, j)]).sum())
+                        .collect(),
+                    d: o.d.clone(),
+                })
+                .collect(),
         }
     }
 }

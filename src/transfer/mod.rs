@@ -41,7 +41,7 @@ use thiserror::Error;
 use crate::modes::{self, Root};
 use crate::state_space::{Signal, SignalKind, StateSpace};
 use crate::units::format_number;
-pub use outputs::{DERIVED_OUTPUTS, Output, OutputContext, output, state_outputs};
+pub use outputs::{DERIVED_OUTPUTS, Output, OutputContext, model_outputs, output, state_outputs};
 
 /// Why a transfer-function analysis could not be carried out.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -607,6 +607,7 @@ mod dc_gain_tests {
             a: DMatrix::from_row_slice(2, 2, &[0.0, -1e6, 1.0, -2000.0]),
             b: DMatrix::from_row_slice(2, 1, &[-1e308, 5.000740652079735]),
             time_unit: "s".to_string(),
+            outputs: Vec::new(),
         };
         let outputs = state_outputs(&ss);
         match transfer_functions(&ss, &[0], &outputs, &Options::default()) {
@@ -631,6 +632,7 @@ mod dc_gain_tests {
                 a: DMatrix::from_element(1, 1, a),
                 b: DMatrix::from_element(1, 1, b),
                 time_unit: "s".into(),
+                outputs: Vec::new(),
             };
             let f = &transfer_functions(&ss, &[0], &state_outputs(&ss), &Options::default())
                 .unwrap()

@@ -71,6 +71,19 @@ pub fn state_outputs(ss: &StateSpace) -> Vec<Output> {
         .collect()
 }
 
+/// The model's own outputs (a state-space file's `C` and `D`, carried through closed loops).
+pub fn model_outputs(ss: &StateSpace) -> Vec<Output> {
+    ss.outputs
+        .iter()
+        .map(|o| Output {
+            signal: o.signal.clone(),
+            c: o.c.clone(),
+            d: o.d.clone(),
+            definition: format!("{} (C and D of the model)", o.signal.name),
+        })
+        .collect()
+}
+
 struct Rows {
     c: Vec<f64>,
     d: Vec<f64>,
@@ -176,6 +189,12 @@ fn seconds(ss: &StateSpace, output: &str) -> Result<(), TransferError> {
 
 /// The output named `name`: a state name, or one of [`DERIVED_OUTPUTS`].
 pub fn output(ss: &StateSpace, name: &str, ctx: &OutputContext) -> Result<Output, TransferError> {
+    if let Some(o) = model_outputs(ss)
+        .into_iter()
+        .find(|o| o.signal.name == name)
+    {
+        return Ok(o);
+    }
     if let Some(o) = state_outputs(ss)
         .into_iter()
         .find(|o| o.signal.name == name)

@@ -40,7 +40,9 @@ pub fn select_outputs(
     ctx: &OutputContext,
 ) -> Result<Vec<Output>, TransferError> {
     if names.is_empty() {
-        return Ok(state_outputs(ss));
+        let mut all = state_outputs(ss);
+        all.extend(super::outputs::model_outputs(ss));
+        return Ok(all);
     }
     names.iter().map(|n| output(ss, n, ctx)).collect()
 }
@@ -90,6 +92,10 @@ pub fn with_combined_input(
         kind: first.kind,
     });
     out.b = b;
+    for o in &mut out.outputs {
+        let d = idx.iter().zip(terms).map(|(&j, (_, k))| k * o.d[j]).sum();
+        o.d.push(d);
+    }
     Ok(out)
 }
 

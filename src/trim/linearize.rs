@@ -143,6 +143,7 @@ pub fn linearize(
             a: a2,
             b: b2,
             time_unit: "s".to_string(),
+            outputs: Vec::new(),
         },
         accuracy,
     })
@@ -167,6 +168,7 @@ pub fn blocks(model: &NonlinearModel, lin: &Linearization) -> LinearModels {
             a: DMatrix::from_fn(si.len(), si.len(), |r, c| full.a[(si[r], si[c])]),
             b: DMatrix::from_fn(si.len(), ui.len(), |r, c| full.b[(si[r], ui[c])]),
             time_unit: "s".to_string(),
+            outputs: Vec::new(),
         }
     };
     // Engine states (e.g. the F-16's power level) belong to the longitudinal block: through

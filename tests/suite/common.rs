@@ -101,6 +101,7 @@ pub fn siso_tf(a: &[f64], b: &[f64], c: &[f64]) -> phugoid::transfer::TransferFu
         a: nalgebra::DMatrix::from_row_slice(n, n, a),
         b: nalgebra::DMatrix::from_row_slice(n, 1, b),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let out = transfer::Output {
         signal: Signal::new("y", "1"),

@@ -28,6 +28,7 @@ fn short_period() -> StateSpace {
         a: DMatrix::from_row_slice(2, 2, &[-0.877, 0.9978, -9.464, -1.46]),
         b: DMatrix::from_row_slice(2, 1, &[0.0, -12.85]),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     }
 }
 

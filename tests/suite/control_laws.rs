@@ -245,6 +245,7 @@ fn roll_damper_time_constant_and_time_to_bank() {
         a: nalgebra::DMatrix::from_element(1, 1, a),
         b: nalgebra::DMatrix::from_element(1, 1, b),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let all = laws_in_file(&repo_path("aircraft/a4-skyhawk.toml")).unwrap();
     let law = &all.iter().find(|l| l.name == "roll_damper").unwrap().law;
@@ -299,6 +300,7 @@ fn a_pade_delay_in_the_loop_converges_to_the_true_delay() {
         a: nalgebra::DMatrix::from_element(1, 1, -1.0),
         b: nalgebra::DMatrix::from_element(1, 1, 1.0),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let a4 = aircraft::load(&repo_path("aircraft/a4-skyhawk.toml")).unwrap();
     let ctx = transfer::output_context(&a4, a4.units, None, None);

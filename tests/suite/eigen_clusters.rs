@@ -331,6 +331,7 @@ fn modes_of(a: DMatrix<f64>) -> phugoid::modes::ModalAnalysis {
         a,
         b: DMatrix::zeros(n, 1),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     phugoid::modes::analyze(&ss).expect("modes")
 }

@@ -610,6 +610,7 @@ pub fn model(a: DMatrix<f64>, n: usize, b: &[f64]) -> StateSpace {
         a,
         b: DMatrix::from_row_slice(n, m, &b[..n * m]),
         time_unit: "s".to_string(),
+        outputs: Vec::new(),
     }
 }
 

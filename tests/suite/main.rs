@@ -32,6 +32,7 @@ mod simulate_cli;
 mod simulate_files;
 mod simulate_nesc;
 mod simulate_nonlinear;
+mod state_space_outputs;
 mod test_strength;
 mod textbook_keys;
 mod transfer;

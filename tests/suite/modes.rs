@@ -26,6 +26,7 @@ fn model(name: &str, states: &[(&str, &str)], a: &[f64]) -> StateSpace {
         a: DMatrix::from_row_slice(n, n, a),
         b: DMatrix::zeros(n, 0),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     }
 }
 

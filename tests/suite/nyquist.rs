@@ -21,6 +21,7 @@ fn loop_of(a: &[f64], b: &[f64], c: &[f64], k: f64) -> (usize, usize, Option<i64
         a: DMatrix::from_row_slice(n, n, a),
         b: DMatrix::from_row_slice(n, 1, b),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let out = Output {
         signal: Signal::new("y", "1"),

@@ -55,6 +55,7 @@ fn state_space(p: &Plant) -> StateSpace {
         a,
         b: DMatrix::from_row_slice(p.n, p.m, &p.b),
         time_unit: "s".to_string(),
+        outputs: Vec::new(),
     }
 }
 

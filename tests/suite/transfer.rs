@@ -430,6 +430,7 @@ fn printed_lateral() -> StateSpace {
         ),
         b: DMatrix::from_row_slice(4, 2, &[0.0, 0.0429, 17.4, -21.9, 4.26, 0.884, 0.0, 0.0]),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     }
 }
 
@@ -841,6 +842,7 @@ fn margins_of_an_analytic_loop() {
         a: DMatrix::from_row_slice(3, 3, &[-1.0, 1.0, 0.0, 0.0, -1.0, 1.0, 0.0, 0.0, -1.0]),
         b: DMatrix::from_row_slice(3, 1, &[0.0, 0.0, 4.0]),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let out = transfer::Output {
         signal: Signal::new("y", "1"),
@@ -871,6 +873,7 @@ fn time_responses_by_zero_order_hold() {
         a: DMatrix::from_element(1, 1, -2.0),
         b: DMatrix::from_element(1, 1, 3.0),
         time_unit: "s".into(),
+        outputs: Vec::new(),
     };
     let y = transfer::state_outputs(&ss);
     let step = time::time_response(
