@@ -27,6 +27,7 @@ mod plot_orbital;
 mod plot_transfer;
 mod properties;
 mod quality;
+mod quality_criteria;
 mod simulate_cases;
 mod simulate_cli;
 mod simulate_files;

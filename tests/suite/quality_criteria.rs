@@ -1,0 +1,147 @@
+//! Flying-qualities criteria tested directly (issue #22): synthetic measured data placed just
+//! inside and just outside a boundary of MIL-F-8785C / MIL-STD-1797A, with the Level and the
+//! margin expected by hand — aimed at the mutants an audit found alive (speed divergence,
+//! unstable phugoid T2, the 1797A CAP arm, the Category B Dutch-roll ω_n floor).
+
+use phugoid::quality::{
+    Category, Class, FlightData, Level, Mission, ModeData, Oscillation, Standard, assess,
+};
+
+fn none<T>() -> Result<T, String> {
+    Err("not in this test".to_string())
+}
+
+/// Measured data with nothing measured.
+fn blank() -> FlightData {
+    FlightData {
+        short_period: none(),
+        phugoid: none(),
+        speed_divergence: None,
+        n_alpha: none(),
+        n_alpha_method: String::new(),
+        n_alpha_approx: None,
+        one_over_t_theta2: none(),
+        flight_path_slope: none(),
+        dutch_roll: none(),
+        phi_over_beta: None,
+        roll_root: none(),
+        spiral_root: none(),
+        roll_spiral: none(),
+        step_roll: none(),
+        roll_time: none(),
+        time_delay_s: None,
+    }
+}
+
+fn mission(standard: Standard, class: Class, category: Category) -> Mission {
+    Mission {
+        standard,
+        class,
+        category,
+        phase: None,
+    }
+}
+
+/// (Level, margin, measured) of the criterion on `quantity`.
+fn graded(
+    data: &FlightData,
+    m: &Mission,
+    quantity: &str,
+) -> (Option<Level>, Option<f64>, Option<f64>) {
+    let a = assess(data, m);
+    let r = a
+        .criteria
+        .iter()
+        .find(|c| c.quantity == quantity)
+        .unwrap_or_else(|| panic!("no criterion {quantity}"));
+    (r.level, r.margin, r.measured)
+}
+
+#[test]
+fn speed_divergence_time_to_double() {
+    // 3.2.1.1: no divergence at Levels 1–2; Level 3 needs T2 = ln 2/λ > 6 s.
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    assert_eq!(graded(&d, &m, "T2_speed_divergence").0, Some(Level::One));
+    d.speed_divergence = Some(0.1); // T2 = 6.931 s
+    let (level, margin, t2) = graded(&d, &m, "T2_speed_divergence");
+    assert_eq!(level, Some(Level::Three));
+    assert!((t2.unwrap() - 6.9315).abs() < 1e-4 && (margin.unwrap() - 0.9315).abs() < 1e-4);
+    d.speed_divergence = Some(0.12); // T2 = 5.776 s
+    assert_eq!(
+        graded(&d, &m, "T2_speed_divergence").0,
+        Some(Level::WorseThanThree)
+    );
+}
+
+#[test]
+fn unstable_phugoid_time_to_double_uses_zeta_wn() {
+    // 3.2.1.2: an unstable phugoid is Level 3 when T2 = −ln 2/(ζ ω_n) ≥ 55 s.
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    d.phugoid = Ok(ModeData::Oscillatory {
+        wn: 0.1,
+        zeta: -0.1,
+    }); // T2 = 69.3 s
+    let (level, margin, _) = graded(&d, &m, "zeta_p");
+    assert_eq!(level, Some(Level::Three));
+    assert!((margin.unwrap() - 14.31).abs() < 0.01, "{margin:?}");
+    // Without ω_n the same data would give T2 = 6.9 s, worse than Level 3.
+    d.phugoid = Ok(ModeData::Oscillatory {
+        wn: 0.1,
+        zeta: -0.15,
+    }); // T2 = 46.2 s
+    assert_eq!(graded(&d, &m, "zeta_p").0, Some(Level::WorseThanThree));
+    // Stable: ζ ≥ 0.04 is Level 1, 0 ≤ ζ < 0.04 Level 2.
+    d.phugoid = Ok(ModeData::Oscillatory {
+        wn: 0.1,
+        zeta: 0.041,
+    });
+    assert_eq!(graded(&d, &m, "zeta_p").0, Some(Level::One));
+    d.phugoid = Ok(ModeData::Oscillatory {
+        wn: 0.1,
+        zeta: 0.039,
+    });
+    assert_eq!(graded(&d, &m, "zeta_p").0, Some(Level::Two));
+}
+
+#[test]
+fn the_1797a_cap_arm_uses_omega_squared_over_n_alpha() {
+    // CAP = ω_sp²/(n/α): ω 3 rad/s, n/α 20 g/rad gives 0.45, inside the Category A Level 1
+    // box (0.28–3.6) with ζ 0.5 (0.35–1.30); ω/(n/α) = 0.15 would be Level 2 at best.
+    let m = mission(Standard::Mil1797A, Class::IV, Category::A);
+    let mut d = blank();
+    d.short_period = Ok(ModeData::Oscillatory { wn: 3.0, zeta: 0.5 });
+    d.n_alpha = Ok(20.0);
+    let (level, _, cap) = graded(&d, &m, "CAP");
+    assert!((cap.unwrap() - 0.45).abs() < 1e-12);
+    assert_eq!(level, Some(Level::One));
+    // Just below the Level 1 floor: ω² = 0.27 × 20.
+    d.short_period = Ok(ModeData::Oscillatory {
+        wn: (0.27f64 * 20.0).sqrt(),
+        zeta: 0.5,
+    });
+    assert_eq!(graded(&d, &m, "CAP").0, Some(Level::Two));
+    // 8785C does not apply the 1797A chart.
+    let a = assess(&d, &mission(Standard::Mil8785C, Class::IV, Category::A));
+    assert!(a.criteria.iter().all(|c| c.paragraph != "1797A 4.2.1.2"));
+}
+
+#[test]
+fn category_b_dutch_roll_frequency_floor_is_0_4() {
+    // Table VI, Category B, every class: ω_nd > 0.4 rad/s at Level 1 (Category A, Class IV:
+    // 1.0).
+    let mut d = blank();
+    d.dutch_roll = Ok(Some(Oscillation { wn: 0.5, zeta: 0.5 }));
+    let b = mission(Standard::Mil8785C, Class::IV, Category::B);
+    let (level, margin, _) = graded(&d, &b, "wn_d");
+    assert_eq!(level, Some(Level::One));
+    assert!((margin.unwrap() - 0.1).abs() < 1e-12, "{margin:?}");
+    let a = mission(Standard::Mil8785C, Class::IV, Category::A);
+    assert_ne!(graded(&d, &a, "wn_d").0, Some(Level::One));
+    d.dutch_roll = Ok(Some(Oscillation {
+        wn: 0.39,
+        zeta: 0.5,
+    }));
+    assert_ne!(graded(&d, &b, "wn_d").0, Some(Level::One));
+}
