@@ -29,6 +29,7 @@ mod man;
 mod modes;
 mod orbital;
 mod output;
+mod root_locus;
 mod simulate;
 mod transfer;
 mod trim;
@@ -116,6 +117,20 @@ enum Command {
         phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --response step --amplitude -1deg --duration 60 --format csv\n      \
             step response by exact zero-order-hold discretization")]
     Transfer(TransferArgs),
+    /// Root locus of one loop u = k y + r: branches, breakaways, jw crossings, gains read off (Durham §12.2).
+    #[command(
+        name = "root-locus",
+        after_help = "Examples:\n  \
+        phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --zeta 0.7\n      \
+            the pitch damper of §12.2.2: the gain k_q giving a short-period damping of 0.7\n  \
+        phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --at \"-2.59+2.55j\" --plot a4-pitch-locus.svg\n      \
+            rlocfind at the printed roots (k_q = 0.222); the SVG of branches, poles, zeros, grid\n  \
+        phugoid root-locus aircraft/m2-f2.toml --combine ari=aileron-0.423*rudder --input ari --output p --sign negative --gain 0..1\n      \
+            the M2-F2 aileron-rudder interconnect loop of §12.2.4 (Fig. 12.38)\n  \
+        phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --format csv\n      \
+            every point: gain, branch, real_rad_s, imag_rad_s, wn_rad_s, zeta (docs/output.md)"
+    )]
+    RootLocus(root_locus::RootLocusArgs),
     /// Trim a nonlinear model (level, climb, turn, pull-up, sideslip) and linearize it (Durham ch. 7-8).
     #[command(after_help = "Examples:\n  \
         phugoid trim aircraft/f16.toml --speed 502ft/s\n      \
@@ -386,6 +401,7 @@ pub fn run() -> i32 {
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
         Command::Transfer(args) => transfer::run(&args),
+        Command::RootLocus(args) => root_locus::run(&args),
         Command::Orbital(args) => orbital::run_orbital(&args),
         Command::OrbitalSweep(args) => orbital::run_sweep(&args),
         Command::EnginePlane(args) => orbital::run_plane(&args),
@@ -523,6 +539,33 @@ pub fn with_feedback(
         phugoid::control::close_loops(&prepared.models, &law, &ctx).map_err(Failure::of)?;
     eprintln!("note: {law}");
     Ok(prepared)
+}
+
+/// Add the geared inputs of `--combine NAME=EXPR` to every model that has all their terms.
+pub fn apply_combinations(
+    models: &mut [phugoid::state_space::StateSpace],
+    combine: &[String],
+) -> Result<(), Failure> {
+    for text in combine {
+        let (name, terms) = phugoid::transfer::parse_combination(text).map_err(Failure::of)?;
+        let mut used = false;
+        for m in models.iter_mut() {
+            if terms
+                .iter()
+                .all(|(t, _)| m.inputs.iter().any(|s| &s.name == t))
+            {
+                *m = phugoid::transfer::with_combined_input(m, &name, &terms)
+                    .map_err(Failure::of)?;
+                used = true;
+            }
+        }
+        if !used {
+            return Err(Failure::input(format!(
+                "--combine {text:?}: no model has all these inputs"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The domain warnings of the trim the models were linearized at, on stderr.

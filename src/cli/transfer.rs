@@ -160,25 +160,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
             )));
         }
     }
-    // Geared inputs go to every model that has all their terms.
-    for text in &args.combine {
-        let (name, terms) = transfer::parse_combination(text).map_err(Failure::of)?;
-        let mut used = false;
-        for m in models.iter_mut() {
-            if terms
-                .iter()
-                .all(|(t, _)| m.inputs.iter().any(|s| &s.name == t))
-            {
-                *m = transfer::with_combined_input(m, &name, &terms).map_err(Failure::of)?;
-                used = true;
-            }
-        }
-        if !used {
-            return Err(Failure::input(format!(
-                "--combine {text:?}: no model has all these inputs"
-            )));
-        }
-    }
+    super::apply_combinations(&mut models, &args.combine)?;
     let in_output_units = |q: &Option<Quantity>, what: &str, d: Dimension| {
         q.map(|q| {
             q.to_si(d, units)

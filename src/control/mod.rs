@@ -21,6 +21,7 @@ use crate::error::{Classify, ErrorKind};
 use crate::state_space::{Signal, StateSpace};
 use crate::transfer::{OutputContext, output};
 
+pub mod locus;
 mod parse;
 
 pub use parse::{parse_actuator, parse_feedback};

@@ -13,10 +13,12 @@ use thiserror::Error;
 pub mod modes;
 pub mod orbital;
 pub mod quality;
+pub mod root_locus;
 pub mod transfer;
 
 pub use modes::{ModelPlot, modes_figure};
 pub use quality::flying_qualities_figure;
+pub use root_locus::root_locus_figure;
 pub use transfer::{TransferPlot, transfer_figure};
 
 /// Why a figure could not be drawn.

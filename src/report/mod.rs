@@ -321,6 +321,7 @@ impl<'a> StateSpaceJson<'a> {
 pub mod modes;
 pub mod orbital;
 pub mod quality;
+pub mod root_locus;
 pub mod simulate;
 pub mod transfer;
 pub mod trim;
