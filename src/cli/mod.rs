@@ -123,8 +123,8 @@ enum Command {
         after_help = "Examples:\n  \
         phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --zeta 0.7\n      \
             the pitch damper of §12.2.2: the gain k_q giving a short-period damping of 0.7\n  \
-        phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --at \"-2.59+2.55j\" --plot a4-pitch-locus.svg\n      \
-            rlocfind at the printed roots (k_q = 0.222); the SVG of branches, poles, zeros, grid\n  \
+        phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --at \"-2.59+2.55j\"\n      \
+            rlocfind at the printed roots (k_q = 0.222); add --plot FILE.svg for the figure\n  \
         phugoid root-locus aircraft/m2-f2.toml --combine ari=aileron-0.423*rudder --input ari --output p --sign negative --gain 0..1\n      \
             the M2-F2 aileron-rudder interconnect loop of §12.2.4 (Fig. 12.38)\n  \
         phugoid root-locus aircraft/a4-skyhawk.toml --input elevator --output q --format csv\n      \

@@ -6,7 +6,10 @@ use clap::Args;
 use serde::Serialize;
 
 use super::{Failure, ModelArgs, choice, finite, flight_condition_line, load_models};
-use phugoid::control::locus::{self, Gains, LocusParams, Loop, RootLocus, Selection, Sign, Target};
+use phugoid::control::ControlError;
+use phugoid::control::locus::{
+    self, Gains, LocusError, LocusParams, Loop, RootLocus, Selection, Sign, Target,
+};
 use phugoid::linear::Form;
 use phugoid::report::{self, Format};
 use phugoid::units::{Range, UnitSystem};
@@ -111,7 +114,9 @@ pub fn run(args: &RootLocusArgs) -> Result<String, Failure> {
     if let Some(name) = &args.model_name {
         models.retain(|m| &m.name == name);
         if models.is_empty() {
-            return Err(Failure::input(format!("no model named {name:?} in the file")));
+            return Err(Failure::input(format!(
+                "no model named {name:?} in the file"
+            )));
         }
     }
     super::apply_combinations(&mut models, &args.combine)?;
@@ -122,23 +127,28 @@ pub fn run(args: &RootLocusArgs) -> Result<String, Failure> {
         .collect();
     let ss = match with_input.first() {
         Some(m) => *m,
-        None => models.first().ok_or_else(|| Failure::input("the file has no models"))?,
+        None => models
+            .first()
+            .ok_or_else(|| Failure::input("the file has no models"))?,
     };
-    let plant = Loop::new(ss, &args.input, &args.output, &ctx).map_err(|e| {
+    let plant = Loop::new(ss, &args.input, &args.output, &ctx).map_err(|e| match e {
         // Name every model's inputs when none has the input.
-        if with_input.is_empty() {
-            Failure::of(phugoid::control::ControlError::UnknownInput {
+        LocusError::Control(ControlError::UnknownInput { .. }) if with_input.is_empty() => {
+            Failure::of(ControlError::UnknownInput {
                 name: args.input.clone(),
-                model: models.iter().map(|m| m.name.as_str()).collect::<Vec<_>>().join(" or "),
+                model: models
+                    .iter()
+                    .map(|m| m.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" or "),
                 known: models
                     .iter()
                     .flat_map(|m| m.inputs.iter().map(|s| s.name.as_str()))
                     .collect::<Vec<_>>()
                     .join(", "),
             })
-        } else {
-            Failure::of(e)
         }
+        e => Failure::of(e),
     })?;
     let rl = locus::root_locus(&plant, args.sign, &gains, &LocusParams::default())
         .map_err(Failure::of)?;

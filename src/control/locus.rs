@@ -211,8 +211,11 @@ impl Loop {
                 return Err(LocusError::NotSiso(name.to_string()));
             }
         }
-        let j = ss.inputs.iter().position(|s| s.name == input).ok_or_else(|| {
-            ControlError::UnknownInput {
+        let j = ss
+            .inputs
+            .iter()
+            .position(|s| s.name == input)
+            .ok_or_else(|| ControlError::UnknownInput {
                 name: input.to_string(),
                 model: ss.name.clone(),
                 known: ss
@@ -221,8 +224,7 @@ impl Loop {
                     .map(|s| s.name.as_str())
                     .collect::<Vec<_>>()
                     .join(", "),
-            }
-        })?;
+            })?;
         let o = transfer::output(ss, output, ctx).map_err(|e| ControlError::UnknownOutput {
             name: output.to_string(),
             reason: e.to_string(),
@@ -301,11 +303,7 @@ impl ClosedLoop {
             return Err(LocusError::SingularGain { gain: k, d: self.d });
         }
         let kappa = big_k / den;
-        for (w, (a, bc)) in self
-            .work
-            .iter_mut()
-            .zip(self.a.iter().zip(self.bc.iter()))
-        {
+        for (w, (a, bc)) in self.work.iter_mut().zip(self.a.iter().zip(self.bc.iter())) {
             *w = a + kappa * bc;
         }
         crate::eigen::eigenvalues(&self.work)
@@ -450,7 +448,10 @@ pub fn root_locus(
             (lo, hi)
         }
     };
-    if !(from.is_finite() && to.is_finite()) || from > to || (from == to && !matches!(gains, Gains::List(_))) {
+    if !(from.is_finite() && to.is_finite())
+        || from > to
+        || (from == to && !matches!(gains, Gains::List(_)))
+    {
         return Err(LocusError::BadRange { from, to });
     }
     if plant.d != 0.0 {
@@ -576,28 +577,20 @@ fn adaptive(
 }
 
 /// Whether some root moves by more than `step` of max(|root|, size/100), or by more than
-/// 0.6 of the closest distance between two roots at either end.
+/// 0.6 of its distance to the nearest other root (at either end of the step).
 fn moves_too_far(prev: &[Complex<f64>], next: &[Complex<f64>], size: f64, step: f64) -> bool {
-    let sep = |r: &[Complex<f64>]| {
-        let mut m = f64::INFINITY;
-        for i in 0..r.len() {
-            for j in i + 1..r.len() {
-                m = m.min((r[i] - r[j]).norm());
-            }
-        }
-        m
+    let nearest = |r: &[Complex<f64>], i: usize| {
+        r.iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, s)| (s - r[i]).norm())
+            .fold(f64::INFINITY, f64::min)
     };
-    let separation = sep(prev).max(sep(next));
-    let mut largest: f64 = 0.0;
-    for (p, q) in prev.iter().zip(next) {
+    prev.iter().zip(next).enumerate().any(|(i, (p, q))| {
         let delta = (q - p).norm();
         let scale = p.norm().max(q.norm()).max(0.01 * size);
-        if delta > step * scale {
-            return true;
-        }
-        largest = largest.max(delta);
-    }
-    largest > 0.6 * separation
+        delta > step * scale || delta > 0.6 * nearest(prev, i).max(nearest(next, i))
+    })
 }
 
 /// `next` reordered so that root i continues root i of `prev` (least squares assignment).

@@ -16,8 +16,14 @@ const ZETAS: [f64; 6] = [0.2, 0.4, 0.6, 0.7, 0.8, 0.9];
 
 /// The SVG of `phugoid root-locus --plot`.
 pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<String, PlotError> {
-    check_finite("the open-loop poles", rl.poles.iter().flat_map(|r| [&r.re, &r.im]))?;
-    check_finite("the open-loop zeros", rl.zeros.iter().flat_map(|r| [&r.re, &r.im]))?;
+    check_finite(
+        "the open-loop poles",
+        rl.poles.iter().flat_map(|r| [&r.re, &r.im]),
+    )?;
+    check_finite(
+        "the open-loop zeros",
+        rl.zeros.iter().flat_map(|r| [&r.re, &r.im]),
+    )?;
     if rl.gains.is_empty() {
         return Err(PlotError::Empty("the locus has no gains".into()));
     }
@@ -98,7 +104,8 @@ pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<Str
             chart
                 .draw_series(LineSeries::new(
                     (0..=90).map(|i| {
-                        let a = std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * i as f64 / 90.0;
+                        let a =
+                            std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * i as f64 / 90.0;
                         (wn * a.cos(), wn * a.sin())
                     }),
                     grid,
@@ -111,15 +118,21 @@ pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<Str
                 let t = ang.to_radians();
                 let s = chart
                     .draw_series(DashedLineSeries::new(
-                        [(a.centroid, 0.0), (a.centroid + 3.0 * reach * t.cos(), 3.0 * reach * t.sin())],
+                        [
+                            (a.centroid, 0.0),
+                            (a.centroid + 3.0 * reach * t.cos(), 3.0 * reach * t.sin()),
+                        ],
                         6,
                         4,
                         BLACK.mix(0.55).into(),
                     ))
                     .rendered()?;
                 if n == 0 {
-                    s.label(format!("asymptotes from σ = {}", crate::units::format_number(a.centroid)))
-                        .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.55)));
+                    s.label(format!(
+                        "asymptotes from σ = {}",
+                        crate::units::format_number(a.centroid)
+                    ))
+                    .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.55)));
                 }
             }
         }
@@ -137,7 +150,9 @@ pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<Str
                 .rendered()?;
             if b == 0 {
                 s.label(format!("{branches} branches, {} gains", rl.gains.len()))
-                    .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], c.stroke_width(2)));
+                    .legend(move |(x, y)| {
+                        PathElement::new([(x - 8, y), (x + 8, y)], c.stroke_width(2))
+                    });
             }
         }
         chart
@@ -167,7 +182,11 @@ pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<Str
                     Rectangle::new([(r.re, r.im), (r.re, r.im)], c.filled().stroke_width(9))
                 }))
                 .rendered()?
-                .label(format!("k = {} ({})", crate::units::format_number(s.gain), s.target))
+                .label(format!(
+                    "k = {} ({})",
+                    crate::units::format_number(s.gain),
+                    s.target
+                ))
                 .legend(move |(x, y)| Rectangle::new([(x - 4, y - 4), (x + 4, y + 4)], c.filled()));
         }
         draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;

@@ -25,6 +25,7 @@ mod plot_orbital;
 mod plot_transfer;
 mod properties;
 mod quality;
+mod root_locus;
 mod simulate_cases;
 mod simulate_cli;
 mod simulate_files;

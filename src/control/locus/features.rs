@@ -119,9 +119,7 @@ fn polish(p: &[f64], dp: &[f64], mut s: Complex<f64>, real: bool) -> Complex<f64
         if real {
             next.im = 0.0;
         }
-        if !(next.re.is_finite() && next.im.is_finite())
-            || poly::eval(p, next).norm() > f.norm()
-        {
+        if !(next.re.is_finite() && next.im.is_finite()) || poly::eval(p, next).norm() > f.norm() {
             break;
         }
         s = next;
@@ -137,7 +135,10 @@ fn wrap(deg: f64) -> f64 {
 
 /// Whether a value lies in `range` (with a relative margin for rounding).
 fn in_range(k: f64, (lo, hi): (f64, f64)) -> bool {
-    let tol = 1e-12 * lo.abs().max(if hi.is_finite() { hi.abs() } else { 0.0 }).max(1e-300);
+    let tol = 1e-12
+        * lo.abs()
+            .max(if hi.is_finite() { hi.abs() } else { 0.0 })
+            .max(1e-300);
     k >= lo - tol && k <= hi + tol
 }
 
@@ -185,7 +186,12 @@ impl Polynomials {
                 continue;
             }
             let real = s.im.abs() <= 1e-7 * s.norm().max(1.0);
-            let s = polish(&p, &dp, if real { Complex::new(s.re, 0.0) } else { s }, real);
+            let s = polish(
+                &p,
+                &dp,
+                if real { Complex::new(s.re, 0.0) } else { s },
+                real,
+            );
             let nv = poly::eval(&self.n, s);
             if nv.norm() == 0.0 {
                 continue;
@@ -225,7 +231,10 @@ impl Polynomials {
         let sigma = sign.factor();
         let mut out = Vec::new();
         // ω = 0: a real root through the origin (not an open-loop pole there, K = 0).
-        let (d0, n0) = (*self.d.last().unwrap_or(&0.0), *self.n.last().unwrap_or(&0.0));
+        let (d0, n0) = (
+            *self.d.last().unwrap_or(&0.0),
+            *self.n.last().unwrap_or(&0.0),
+        );
         if n0 != 0.0 && d0 != 0.0 {
             let k = sigma * d0 / n0;
             if in_range(k, range) {
@@ -312,7 +321,11 @@ pub fn asymptotes(
 ) -> Option<Asymptotes> {
     let r = poles.len().checked_sub(zeros.len()).filter(|r| *r > 0)?;
     let sum = |v: &[Complex<f64>]| v.iter().map(|z| z.re).sum::<f64>();
-    let base = if sign.factor() * hf_gain > 0.0 { 0.0 } else { 180.0 };
+    let base = if sign.factor() * hf_gain > 0.0 {
+        0.0
+    } else {
+        180.0
+    };
     let mut angles_deg: Vec<f64> = (0..r)
         .map(|l| wrap((base + 360.0 * l as f64) / r as f64))
         .collect();

@@ -51,7 +51,11 @@ impl Target {
             match s {
                 "" | "+" => Ok(1.0),
                 "-" => Ok(-1.0),
-                _ => s.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(bad),
+                _ => s
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(bad),
             }
         };
         if t.is_empty() {
@@ -63,9 +67,9 @@ impl Target {
         // The sign that starts the imaginary part: the last + or − not at the start and not
         // part of an exponent.
         let bytes = body.as_bytes();
-        let split = (1..bytes.len())
-            .rev()
-            .find(|&i| (bytes[i] == b'+' || bytes[i] == b'-') && !matches!(bytes[i - 1], b'e' | b'E'));
+        let split = (1..bytes.len()).rev().find(|&i| {
+            (bytes[i] == b'+' || bytes[i] == b'-') && !matches!(bytes[i - 1], b'e' | b'E')
+        });
         match split {
             Some(i) => Ok(Complex::new(num(&body[..i])?, num(&body[i..])?)),
             None => Ok(Complex::new(0.0, num(body)?)),
@@ -214,16 +218,16 @@ pub fn select(
             let sel = finish(&mut cl, k, g, branch)?;
             let dup = out.iter().any(|o| {
                 (o.gain - k).abs() <= 1e-9 * k.abs().max(1e-12)
-                    && (cx(&o.root).conj() - cx(&sel.root)).norm() <= 1e-6 * sel.root.re.hypot(sel.root.im).max(1e-12)
+                    && (cx(&o.root).conj() - cx(&sel.root)).norm()
+                        <= 1e-6 * sel.root.re.hypot(sel.root.im).max(1e-12)
             });
             if !dup && sel.root.im >= 0.0 {
                 out.push(sel);
             } else if !dup {
                 // Report the upper root of the pair.
-                let upper = sel
-                    .roots
-                    .iter()
-                    .position(|r| (cx(r) - cx(&sel.root).conj()).norm() <= 1e-9 * cx(r).norm().max(1e-12));
+                let upper = sel.roots.iter().position(|r| {
+                    (cx(r) - cx(&sel.root).conj()).norm() <= 1e-9 * cx(r).norm().max(1e-12)
+                });
                 let mut s = sel.clone();
                 if let Some(u) = upper {
                     s.branch = u;

@@ -87,7 +87,11 @@ fn breakaway_with_a_zero() {
     let k = -(s * (s + 1.0) * (s + 2.0)) / (s + 3.0);
     let found: Vec<_> = rl.breakaways.iter().filter(|b| b.gain > 0.0).collect();
     assert_eq!(found.len(), 1, "{:?}", rl.breakaways);
-    assert!((found[0].point.re - s).abs() < 1e-12, "{:?} vs {s}", found[0]);
+    assert!(
+        (found[0].point.re - s).abs() < 1e-12,
+        "{:?} vs {s}",
+        found[0]
+    );
     assert!((found[0].gain - k).abs() < 1e-12);
     // Relative degree 2: asymptotes ±90° about (0 − 1 − 2 + 3)/2 = 0.
     let asy = rl.asymptotes.unwrap();
@@ -130,7 +134,10 @@ fn locus_points_are_the_poles_of_the_closed_loop_law() {
     let rl = root_locus(
         &l,
         Sign::Positive,
-        &Gains::Range { from: -3.0, to: 3.0 },
+        &Gains::Range {
+            from: -3.0,
+            to: 3.0,
+        },
         &LocusParams::default(),
     )
     .unwrap();
@@ -180,7 +187,10 @@ fn branches_are_continuous_and_start_at_the_poles() {
         for (a, b) in rl.roots[g - 1].iter().zip(&rl.roots[g]) {
             let step = (a.re - b.re).hypot(a.im - b.im);
             let scale = a.re.hypot(a.im).max(b.re.hypot(b.im)).max(0.01 * size);
-            assert!(step <= 0.06 * scale || rl.gains[g] - rl.gains[g - 1] < 1e-6, "{g}");
+            assert!(
+                step <= 0.06 * scale || rl.gains[g] - rl.gains[g - 1] < 1e-6,
+                "{g}"
+            );
         }
     }
     // Departure: the first step from each complex pole leaves at the departure angle.
@@ -191,7 +201,13 @@ fn branches_are_continuous_and_start_at_the_poles() {
             .unwrap();
         let mut cl = ClosedLoop::new(&l, Sign::Negative);
         let near = cl.roots(1e-7).unwrap();
-        let moved = matched(&rl.roots[0].iter().map(|r| Complex::new(r.re, r.im)).collect::<Vec<_>>(), near)[i];
+        let moved = matched(
+            &rl.roots[0]
+                .iter()
+                .map(|r| Complex::new(r.re, r.im))
+                .collect::<Vec<_>>(),
+            near,
+        )[i];
         let angle = (moved - Complex::new(d.at.re, d.at.im)).arg().to_degrees();
         assert!((angle - d.angles_deg[0]).abs() < 1e-3, "{angle} vs {d:?}");
     }
@@ -212,9 +228,16 @@ fn gain_selection_hits_its_target() {
     assert!((at[0].gain - 6.0).abs() < 1e-6, "{at:?}");
     assert!(at[0].distance.unwrap() < 1e-6);
     let wn = select(&rl, &l, &Target::Wn(1.0)).unwrap();
-    assert!(wn.iter().all(|s| (s.root.re.hypot(s.root.im) - 1.0).abs() < 1e-9));
+    assert!(
+        wn.iter()
+            .all(|s| (s.root.re.hypot(s.root.im) - 1.0).abs() < 1e-9)
+    );
     let tau = select(&rl, &l, &Target::Tau(1.0 / 2.5)).unwrap();
-    assert!(tau.iter().all(|s| (s.root.re + 2.5).abs() < 1e-9 && s.root.im == 0.0), "{tau:?}");
+    assert!(
+        tau.iter()
+            .all(|s| (s.root.re + 2.5).abs() < 1e-9 && s.root.im == 0.0),
+        "{tau:?}"
+    );
     assert!(matches!(
         select(&rl, &l, &Target::Zeta(1.5)),
         Err(LocusError::BadTarget(_))
@@ -230,8 +253,13 @@ fn gain_selection_hits_its_target() {
 fn bad_ranges_and_points() {
     let l = companion(&[1.0, 2.0, 0.0], &[1.0]);
     for (from, to) in [(1.0, 1.0), (2.0, 1.0), (0.0, f64::NAN)] {
-        let e = root_locus(&l, Sign::Positive, &Gains::Range { from, to }, &LocusParams::default())
-            .unwrap_err();
+        let e = root_locus(
+            &l,
+            Sign::Positive,
+            &Gains::Range { from, to },
+            &LocusParams::default(),
+        )
+        .unwrap_err();
         assert!(matches!(e, LocusError::BadRange { .. }), "{e}");
         assert_eq!(e.kind(), ErrorKind::Input);
     }
@@ -250,8 +278,16 @@ fn bad_ranges_and_points() {
 
 #[test]
 fn assignment_is_optimal() {
-    let prev = [Complex::new(0.0, 0.0), Complex::new(1.0, 0.0), Complex::new(5.0, 0.0)];
-    let next = vec![Complex::new(5.1, 0.0), Complex::new(0.9, 0.0), Complex::new(0.1, 0.0)];
+    let prev = [
+        Complex::new(0.0, 0.0),
+        Complex::new(1.0, 0.0),
+        Complex::new(5.0, 0.0),
+    ];
+    let next = vec![
+        Complex::new(5.1, 0.0),
+        Complex::new(0.9, 0.0),
+        Complex::new(0.1, 0.0),
+    ];
     let m = matched(&prev, next);
     assert_eq!(m[0].re, 0.1);
     assert_eq!(m[1].re, 0.9);
