@@ -265,30 +265,62 @@ impl Loop {
     }
 }
 
-/// Closed-loop roots of eq. 1 at any gain, with b cᵀ formed once.
+/// Closed-loop roots of eq. 1 at any gain. The loop is brought once to the controller
+/// Hessenberg form: an orthogonal Q (a Householder reflection taking b to β e₁, then the
+/// Hessenberg reduction, whose reflections leave e₁ alone) gives Qᵀ A Q = H upper Hessenberg
+/// and Qᵀ b = β e₁, so Qᵀ A_cl Q = H + κ β e₁ (Qᵀ c)ᵀ changes only the first row and stays
+/// Hessenberg: each gain costs the QR iteration alone, with no reduction. A is balanced
+/// (diagonal scaling by powers of two, as [`crate::eigen`] does) before the reduction.
 #[derive(Debug, Clone)]
 pub struct ClosedLoop {
     a: DMatrix<f64>,
     bc: DMatrix<f64>,
+    /// H, row-major.
+    h: Vec<f64>,
+    /// β Qᵀ c: the first row of H moves by κ times it.
+    row: Vec<f64>,
     d: f64,
     sign: f64,
-    work: DMatrix<f64>,
 }
 
 impl ClosedLoop {
     /// The closed loop of `plant` with the sign `sign`.
     pub fn new(plant: &Loop, sign: Sign) -> ClosedLoop {
         let n = plant.a.nrows();
+        // Balanced first (D⁻¹ A D, D⁻¹ b, c D; powers of two, exact), then reduced.
+        let scale = crate::eigen::balancing_scale(&plant.a);
+        let a = DMatrix::from_fn(n, n, |i, j| plant.a[(i, j)] * scale[j] / scale[i]);
+        let b = nalgebra::DVector::from_fn(n, |i, _| plant.b[i] / scale[i]);
+        let c = nalgebra::DVector::from_fn(n, |j, _| plant.c[j] * scale[j]);
+        // Householder P = I − 2 v vᵀ/vᵀv with P b = β e₁.
+        let beta = -b.norm() * if b.get(0).copied().unwrap_or(0.0) < 0.0 { -1.0 } else { 1.0 };
+        let mut v = b.clone();
+        if n > 0 {
+            v[0] -= beta;
+        }
+        let vv = v.norm_squared();
+        let p = if vv > 0.0 {
+            DMatrix::identity(n, n) - &v * v.transpose() * (2.0 / vv)
+        } else {
+            DMatrix::identity(n, n)
+        };
+        let beta = if vv > 0.0 { beta } else { b.get(0).copied().unwrap_or(0.0) };
+        let a1 = &p * &a * &p;
+        let hess = a1.hessenberg();
+        let (q, h) = hess.unpack();
+        let ct = q.transpose() * (&p * c);
         ClosedLoop {
             a: plant.a.clone(),
             bc: DMatrix::from_fn(n, n, |i, j| plant.b[i] * plant.c[j]),
+            h: (0..n * n).map(|k| h[(k / n, k % n)]).collect(),
+            row: ct.iter().map(|x| beta * x).collect(),
             d: plant.d,
             sign: sign.factor(),
-            work: plant.a.clone(),
         }
     }
 
-    /// A_cl at locus gain k (eq. 1 with K = σ k); `None` when 1 − K d = 0.
+    /// A_cl at locus gain k (eq. 1 with K = σ k), in the model's states; `None` when
+    /// 1 − K d = 0.
     pub fn matrix(&self, k: f64) -> Option<DMatrix<f64>> {
         let big_k = self.sign * k;
         let den = 1.0 - big_k * self.d;
@@ -303,10 +335,12 @@ impl ClosedLoop {
             return Err(LocusError::SingularGain { gain: k, d: self.d });
         }
         let kappa = big_k / den;
-        for (w, (a, bc)) in self.work.iter_mut().zip(self.a.iter().zip(self.bc.iter())) {
-            *w = a + kappa * bc;
+        let n = self.row.len();
+        let mut h = self.h.clone();
+        for (x, r) in h[..n].iter_mut().zip(&self.row) {
+            *x += kappa * r;
         }
-        crate::eigen::eigenvalues(&self.work)
+        crate::eigen::hessenberg_eigenvalues_unbalanced(h, n)
             .map_err(|source| LocusError::Eigen { gain: k, source })
     }
 }
@@ -614,11 +648,13 @@ fn hungarian(cost: &[f64], n: usize) -> Vec<usize> {
     let mut v = vec![0.0; n + 1];
     let mut p = vec![0usize; n + 1];
     let mut way = vec![0usize; n + 1];
+    let mut minv = vec![inf; n + 1];
+    let mut used = vec![false; n + 1];
     for i in 1..=n {
         p[0] = i;
         let mut j0 = 0;
-        let mut minv = vec![inf; n + 1];
-        let mut used = vec![false; n + 1];
+        minv.fill(inf);
+        used.fill(false);
         loop {
             used[j0] = true;
             let i0 = p[j0];

@@ -326,6 +326,34 @@ pub(crate) fn hessenberg_eigenvalues(
     h: Vec<f64>,
     m: usize,
 ) -> Result<Vec<Complex<f64>>, EigenError> {
+    hessenberg_values(h, m, true)
+}
+
+/// [`hessenberg_eigenvalues`] without the balancing, for a matrix balanced before its
+/// reduction (see [`balancing_scale`]); the power-of-two prescaling is kept.
+pub(crate) fn hessenberg_eigenvalues_unbalanced(
+    h: Vec<f64>,
+    m: usize,
+) -> Result<Vec<Complex<f64>>, EigenError> {
+    hessenberg_values(h, m, false)
+}
+
+/// The diagonal D (powers of two, no permutation) of the balancing D⁻¹ A D of a finite
+/// square matrix, as [`eigenvalues`] applies it.
+pub(crate) fn balancing_scale(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    if n == 0 || a.ncols() != n || a.iter().any(|x| !x.is_finite()) {
+        return vec![1.0; n];
+    }
+    let row: Vec<f64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
+    Balanced::new(row, n, false).scale
+}
+
+fn hessenberg_values(
+    h: Vec<f64>,
+    m: usize,
+    balance: bool,
+) -> Result<Vec<Complex<f64>>, EigenError> {
     if m == 0 {
         return Err(EigenError::Empty);
     }
@@ -337,7 +365,18 @@ pub(crate) fn hessenberg_eigenvalues(
     }
     let sigma = Pow2::of_max(h.iter().fold(0.0_f64, |acc, x| acc.max(x.abs())));
     let h: Vec<f64> = h.into_iter().map(|x| sigma.apply(x)).collect();
-    let bal = Balanced::new(h, m, false);
+    let bal = if balance {
+        Balanced::new(h, m, false)
+    } else {
+        Balanced {
+            n: m,
+            a: h,
+            ilo: 0,
+            ihi: m - 1,
+            perm: (0..m).collect(),
+            scale: vec![1.0; m],
+        }
+    };
     let raw = match (m >= CROSSOVER_VALUES)
         .then(|| large::solve(&bal, false))
         .flatten()

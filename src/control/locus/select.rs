@@ -204,7 +204,12 @@ pub fn select(
     for branch in 0..n {
         for g in 0..pts.len().saturating_sub(1) {
             let (a, b) = (pts[g][branch], pts[g + 1][branch]);
-            if !(target.applies(a) && target.applies(b)) {
+            // A real root's ζ is ±1, never a target: an interval real at both ends has no
+            // crossing (a real root through the origin only flips its sign).
+            let both_real = a.im == 0.0 && b.im == 0.0;
+            if !(target.applies(a) && target.applies(b))
+                || (matches!(target, Target::Zeta(_)) && both_real)
+            {
                 continue;
             }
             let (fa, fb) = (target.value(a), target.value(b));
