@@ -293,7 +293,12 @@ impl ClosedLoop {
         let b = nalgebra::DVector::from_fn(n, |i, _| plant.b[i] / scale[i]);
         let c = nalgebra::DVector::from_fn(n, |j, _| plant.c[j] * scale[j]);
         // Householder P = I − 2 v vᵀ/vᵀv with P b = β e₁.
-        let beta = -b.norm() * if b.get(0).copied().unwrap_or(0.0) < 0.0 { -1.0 } else { 1.0 };
+        let beta = -b.norm()
+            * if b.get(0).copied().unwrap_or(0.0) < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
         let mut v = b.clone();
         if n > 0 {
             v[0] -= beta;
@@ -304,7 +309,11 @@ impl ClosedLoop {
         } else {
             DMatrix::identity(n, n)
         };
-        let beta = if vv > 0.0 { beta } else { b.get(0).copied().unwrap_or(0.0) };
+        let beta = if vv > 0.0 {
+            beta
+        } else {
+            b.get(0).copied().unwrap_or(0.0)
+        };
         let a1 = &p * &a * &p;
         let hess = a1.hessenberg();
         let (q, h) = hess.unpack();

@@ -195,7 +195,7 @@ pub fn select(
             })
             .unwrap_or(i_best);
         s.branch = best;
-        s.root = s.roots[best].clone();
+        s.root = s.roots[best];
         s.distance = Some(target.value(cx(&s.root)));
         return Ok(vec![s]);
     }
@@ -236,7 +236,7 @@ pub fn select(
                 let mut s = sel.clone();
                 if let Some(u) = upper {
                     s.branch = u;
-                    s.root = s.roots[u].clone();
+                    s.root = s.roots[u];
                 }
                 out.push(s);
             }
