@@ -22,6 +22,7 @@ use phugoid::report::{self, Format};
 use phugoid::units::{Dimension, Quantity, UnitSystem, ValueList};
 
 mod completions;
+mod design;
 mod flying_qualities;
 mod init;
 mod linearize;
@@ -131,6 +132,13 @@ enum Command {
             every point: gain, branch, real_rad_s, imag_rad_s, wn_rad_s, zeta (docs/output.md)"
     )]
     RootLocus(root_locus::RootLocusArgs),
+    /// State-feedback design: LQR by the Riccati equation (issue #15), the law and the closed-loop modes.
+    #[command(after_help = "Examples:\n  \
+        phugoid design aircraft/a4-skyhawk.toml --lqr --r elevator=1\n      \
+            LQR of the A-4 longitudinal model with Q = I: K, the Riccati residual, closed-loop modes\n  \
+        phugoid design aircraft/a4-skyhawk.toml --lqr --q alpha=10,q=1 --r elevator=1 --format csv\n      \
+            the gains, one row per input and state (k_lqr of u = -K x, k_durham = -k_lqr)")]
+    Design(design::DesignArgs),
     /// Trim a nonlinear model (level, climb, turn, pull-up, sideslip) and linearize it (Durham ch. 7-8).
     #[command(after_help = "Examples:\n  \
         phugoid trim aircraft/f16.toml --speed 502ft/s\n      \
@@ -402,6 +410,7 @@ pub fn run() -> i32 {
         Command::FlyingQualities(args) => flying_qualities::run(&args),
         Command::Transfer(args) => transfer::run(&args),
         Command::RootLocus(args) => root_locus::run(&args),
+        Command::Design(args) => design::run(&args),
         Command::Orbital(args) => orbital::run_orbital(&args),
         Command::OrbitalSweep(args) => orbital::run_sweep(&args),
         Command::EnginePlane(args) => orbital::run_plane(&args),

@@ -21,6 +21,7 @@ use crate::error::{Classify, ErrorKind};
 use crate::state_space::{Signal, StateSpace};
 use crate::transfer::{OutputContext, output};
 
+pub mod design;
 pub mod locus;
 mod parse;
 

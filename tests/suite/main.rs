@@ -8,6 +8,7 @@ mod cli_ergonomics;
 mod cli_linearize;
 mod common;
 mod control_durham;
+mod design;
 mod eigen_clusters;
 mod eigen_large;
 mod f16_check_case;
