@@ -1,8 +1,8 @@
 //! The figure of a root locus ([`crate::control::locus`]): the branches, the open-loop
 //! poles (×) and zeros (○), the asymptotes from their centroid, a grid of constant damping
 //! ratio ζ (rays) and natural frequency ω_n (circles), and the roots at each selected gain
-//! (filled squares). The view is the pole–zero pattern and the features, padded; branches
-//! leave it on their way to the asymptotes.
+//! (filled squares). The view is the pole–zero pattern, the features and the root that meets
+//! each selection's target, padded; branches leave it on their way to the asymptotes.
 
 use plotters::prelude::*;
 
@@ -39,9 +39,8 @@ pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<Str
     if let Some(a) = &rl.asymptotes {
         pts.push((a.centroid, 0.0));
     }
-    for s in selections {
-        pts.extend(s.roots.iter().map(|r| (r.re, r.im)));
-    }
+    // The root that meets each target (the others at that gain may be far off).
+    pts.extend(selections.iter().map(|s| (s.root.re, s.root.im)));
     let size = pts
         .iter()
         .map(|p| p.0.hypot(p.1))
@@ -178,9 +177,14 @@ pub fn root_locus_figure(rl: &RootLocus, selections: &[Selection]) -> Result<Str
         for (i, s) in selections.iter().enumerate() {
             let c = color(i + 5);
             chart
-                .draw_series(s.roots.iter().map(|r| {
-                    Rectangle::new([(r.re, r.im), (r.re, r.im)], c.filled().stroke_width(9))
-                }))
+                .draw_series(
+                    s.roots
+                        .iter()
+                        .filter(|r| r.re >= x0 && r.re <= x1 && r.im.abs() <= ymax)
+                        .map(|r| {
+                            Rectangle::new([(r.re, r.im), (r.re, r.im)], c.filled().stroke_width(9))
+                        }),
+                )
                 .rendered()?
                 .label(format!(
                     "k = {} ({})",

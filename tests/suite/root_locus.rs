@@ -96,6 +96,13 @@ fn a4_speed_loop_one_printed_pair_is_off() {
     assert_printed("Im λ", s.root.im, "0.066", 0.0);
     assert_printed("Re λ (printed -0.060)", s.root.re, "-0.070", 0.0);
     assert!((s.gain / 6.09e-3 - 1.0).abs() < 0.02, "{s:?}");
+    // "selecting roots on the real axis at −0.185 and −0.050 (gain k_v = 0.0108)": the
+    // gains that put a root at each printed point agree with the printed gain.
+    for point in [-0.185, -0.050] {
+        let at = locus::select(&rl, &plant, &Target::At(Complex::new(point, 0.0))).unwrap();
+        assert!(at[0].distance.unwrap() < 1e-9, "{at:?}");
+        assert_printed(&format!("k_v at {point}"), at[0].gain, "0.0108", 0.0);
+    }
 }
 
 #[test]
@@ -201,6 +208,48 @@ fn locus_points_equal_modes_of_the_closed_loop_law() {
             }
         }
     }
+}
+
+#[test]
+fn inner_loop_is_closed_first() {
+    // --feedback closes the pitch damper first: the α-loop locus starts at its roots.
+    let (code, out, err) = run(&[
+        "root-locus",
+        "aircraft/a4-skyhawk.toml",
+        "--feedback",
+        "elevator = 0.222*q",
+        "--input",
+        "elevator",
+        "--output",
+        "alpha",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("elevator += 0.222 q"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let first = &v["root_locus"]["roots"][0];
+    let (code, modes, _) = run(&[
+        "modes",
+        "aircraft/a4-skyhawk.toml",
+        "--model-name",
+        "longitudinal",
+        "--feedback",
+        "elevator = 0.222*q",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    let sp = modes.lines().find(|l| l.contains("short period")).unwrap();
+    let sigma: f64 = sp.split(',').nth(3).unwrap().parse().unwrap();
+    assert!(
+        first
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|r| (r["re"].as_f64().unwrap() - sigma).abs() < 1e-9),
+        "{first} vs {sp}"
+    );
 }
 
 #[test]
