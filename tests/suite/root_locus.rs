@@ -318,3 +318,93 @@ fn cli_csv_json_plot_and_errors() {
         assert!(err.contains(msg), "{err}");
     }
 }
+
+#[test]
+fn seeded_random_loops_against_eigenvalues_formed_by_hand() {
+    // 25 random 4-state loops (a fixed-seed LCG), both signs, default gains: every point is
+    // an eigenvalue of A + σ k b cᵀ formed here and solved by the general eigen-solver (the
+    // locus uses the Hessenberg form), to 1e-9.
+    let mut seed: u64 = 0x15_2026;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    for case in 0..25 {
+        let n = 4;
+        let a = DMatrix::from_fn(n, n, |i, j| 2.0 * next() - if i == j { 1.0 } else { 0.0 });
+        let b = DMatrix::from_fn(n, 1, |_, _| next());
+        let j = case % n;
+        let ss = StateSpace {
+            name: "random".into(),
+            states: (0..n).map(|i| Signal::new(&format!("x{i}"), "1")).collect(),
+            inputs: vec![Signal::new("u", "1")],
+            a: a.clone(),
+            b: b.clone(),
+            time_unit: "s".into(),
+        };
+        let plant = Loop::new(&ss, "u", &format!("x{j}"), &ctx()).unwrap();
+        let sign = if case % 2 == 0 {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        };
+        let rl = locus::root_locus(&plant, sign, &Gains::Auto, &LocusParams::default()).unwrap();
+        for (k, roots) in rl.gains.iter().zip(&rl.roots).step_by(5) {
+            let mut m = a.clone();
+            for i in 0..n {
+                m[(i, j)] += sign.factor() * k * b[(i, 0)];
+            }
+            let exact = phugoid::eigen::eigenvalues(&m).unwrap();
+            for (i, r) in roots.iter().enumerate() {
+                let s = Complex::new(r.re, r.im);
+                let d = exact
+                    .iter()
+                    .map(|e| (e - s).norm())
+                    .fold(f64::INFINITY, f64::min);
+                // At a breakaway gain (a double root, always among the gains) the roots are
+                // only defined to about √ε ‖A‖ by any solver.
+                let double = roots.iter().enumerate().any(|(j, o)| {
+                    j != i && (Complex::new(o.re, o.im) - s).norm() <= 1e-5 * (1.0 + s.norm())
+                });
+                let tol = if double { 1e-6 } else { 1e-9 };
+                assert!(d <= tol * (1.0 + s.norm()), "case {case}, k = {k}: {r:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn feedthrough_loop_refuses_the_algebraic_gain() {
+    // n_z has a D term (Z_δe ≠ 0): u = K n_z + r is singular at K = 1/d.
+    let a4 = phugoid::aircraft::load(&repo_path("aircraft/a4-skyhawk.toml")).unwrap();
+    let long = phugoid::flight_condition::prepare_models(&a4, &Default::default())
+        .unwrap()
+        .models
+        .remove(0);
+    let ctx = phugoid::transfer::output_context(&a4, a4.units, None, None);
+    let plant = Loop::new(&long, "elevator", "nz", &ctx).unwrap();
+    assert!(plant.d != 0.0);
+    let k = 1.0 / plant.d;
+    let e = locus::root_locus(
+        &plant,
+        Sign::Positive,
+        &Gains::Range {
+            from: k - 1.0,
+            to: k + 1.0,
+        },
+        &LocusParams::default(),
+    )
+    .unwrap_err();
+    assert!(matches!(e, locus::LocusError::SingularGain { .. }), "{e}");
+    // The default range stops short of it.
+    let rl = locus::root_locus(
+        &plant,
+        Sign::Positive,
+        &Gains::Auto,
+        &LocusParams::default(),
+    )
+    .unwrap();
+    assert!(rl.gain_range.1 < k.abs() || k < 0.0);
+}
