@@ -50,6 +50,10 @@ pub struct RootLocusArgs {
     /// The gains at which a real root has this time constant (model time unit).
     #[arg(long, value_parser = finite)]
     tau: Vec<f64>,
+    /// Keep only the gains at which the root meeting --zeta/--wn/--tau/--at belongs to this
+    /// mode, as `phugoid modes` names it (e.g. "short period", phugoid).
+    #[arg(long, value_name = "NAME")]
+    mode: Option<String>,
     /// Write an SVG figure: branches, poles, zeros, asymptotes, zeta and wn grid, selections.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<std::path::PathBuf>,
@@ -157,7 +161,22 @@ pub fn run(args: &RootLocusArgs) -> Result<String, Failure> {
     }
     let mut selections = Vec::new();
     for t in &targets {
-        selections.extend(locus::select(&rl, &plant, t).map_err(Failure::of)?);
+        let mut found = locus::select(&rl, &plant, t).map_err(Failure::of)?;
+        if let Some(name) = &args.mode {
+            let name = name.to_lowercase();
+            found.retain(|s| {
+                s.modes
+                    .get(s.branch)
+                    .is_some_and(|m| m.to_lowercase().contains(&name))
+            });
+            if found.is_empty() {
+                return Err(Failure::analysis(format!(
+                    "no gain in {}..{} gives {t} on the {name} mode",
+                    rl.gain_range.0, rl.gain_range.1
+                )));
+            }
+        }
+        selections.extend(found);
     }
     if let Some(path) = &args.plot {
         let svg = phugoid::plot::root_locus_figure(&rl, &selections).map_err(Failure::of)?;

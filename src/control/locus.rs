@@ -190,6 +190,8 @@ pub struct Loop {
     pub output: Signal,
     /// How y is formed (e.g. `theta - alpha`).
     pub output_definition: String,
+    /// The states (for naming the closed-loop modes).
+    pub states: Vec<Signal>,
     /// A.
     pub a: DMatrix<f64>,
     /// b (column of B of u).
@@ -238,6 +240,7 @@ impl Loop {
             input: ss.inputs[j].clone(),
             output: o.signal,
             output_definition: o.definition,
+            states: ss.states.clone(),
             a: ss.a.clone(),
             b: (0..ss.n_states()).map(|i| ss.b[(i, j)]).collect(),
             c: o.c,
@@ -250,9 +253,7 @@ impl Loop {
         let n = self.a.nrows();
         let ss = StateSpace {
             name: self.model.clone(),
-            states: (0..n)
-                .map(|i| Signal::new(&format!("x{}", i + 1), "1"))
-                .collect(),
+            states: self.states.clone(),
             inputs: vec![self.input.clone()],
             a: self.a.clone(),
             b: DMatrix::from_column_slice(n, 1, &self.b),

@@ -148,7 +148,7 @@ pub fn locus_tables(rl: &RootLocus) -> Vec<DataTable> {
     vec![pz, features]
 }
 
-/// Columns of [`selection_table`]: `target, gain, branch, selected, real_rad_s, …`.
+/// Columns of [`selection_table`]: `target, gain, branch, selected, mode, real_rad_s, …`.
 pub fn selection_columns(time_unit: &str) -> Vec<String> {
     let t = time_suffix(time_unit);
     vec![
@@ -156,6 +156,7 @@ pub fn selection_columns(time_unit: &str) -> Vec<String> {
         "gain".into(),
         "branch".into(),
         "selected".into(),
+        "mode".into(),
         format!("real_rad_{t}"),
         format!("imag_rad_{t}"),
         format!("wn_rad_{t}"),
@@ -180,6 +181,7 @@ pub fn selection_table(rl: &RootLocus, selections: &[Selection]) -> DataTable {
                 Value::Number(s.gain),
                 Value::Text((i + 1).to_string()),
                 if i == s.branch { "*" } else { "" }.into(),
+                s.modes.get(i).map_or("", String::as_str).into(),
                 Value::Number(r.re),
                 Value::Number(r.im),
                 wn,

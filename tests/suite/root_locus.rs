@@ -280,6 +280,14 @@ fn cli_csv_json_plot_and_errors() {
     assert!(v["root_locus"]["gains"].as_array().unwrap().len() > 50);
     let k = v["selections"][0]["gain"].as_f64().unwrap();
     assert!((k - 0.2099).abs() < 5e-4, "{k}");
+    // --mode keeps the short-period gain only (ζ = 0.7 is also met by the phugoid).
+    let (code, out, err) = with(&["--zeta", "0.7", "--mode", "short period", "--format", "csv"]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<&str> = out.lines().skip(1).filter(|l| l.contains(",*,")).collect();
+    assert_eq!(rows.len(), 1, "{out}");
+    assert!(rows[0].contains(",*,short period,"), "{out}");
+    let (code, _, err) = with(&["--zeta", "0.7", "--mode", "dutch roll"]);
+    assert_eq!(code, 1, "{err}");
     // The figure.
     let dir = tempfile::tempdir().unwrap();
     let svg = dir.path().join("locus.svg");

@@ -128,6 +128,8 @@ pub struct Selection {
     pub distance: Option<f64>,
     /// Every closed-loop root at the gain, in branch order.
     pub roots: Vec<Root>,
+    /// The mode of each root, as `phugoid modes` names the closed loop's modes.
+    pub modes: Vec<String>,
 }
 
 fn cx(r: &Root) -> Complex<f64> {
@@ -150,6 +152,7 @@ pub fn select(
     let ks = &locus.gains;
     let finish = |cl: &mut ClosedLoop, k: f64, g: usize, branch: usize| {
         let roots = matched(&pts[g], cl.roots(k)?);
+        let modes = mode_names(plant, cl, k, &roots);
         Ok::<_, LocusError>(Selection {
             target: target.to_string(),
             gain: k,
@@ -160,6 +163,7 @@ pub fn select(
                 _ => None,
             },
             roots: roots.into_iter().map(Root::from).collect(),
+            modes,
         })
     };
     if let Target::At(_) = target {
@@ -251,6 +255,40 @@ pub fn select(
     }
     out.sort_by(|a, b| a.gain.total_cmp(&b.gain));
     Ok(out)
+}
+
+/// The name `phugoid modes` gives the mode of each root of the closed loop at gain k (empty
+/// when the modal analysis fails).
+fn mode_names(plant: &Loop, cl: &ClosedLoop, k: f64, roots: &[Complex<f64>]) -> Vec<String> {
+    let named = cl.matrix(k).and_then(|a| {
+        let ss = crate::state_space::StateSpace {
+            name: plant.model.clone(),
+            states: plant.states.clone(),
+            inputs: vec![plant.input.clone()],
+            b: nalgebra::DMatrix::from_column_slice(plant.b.len(), 1, &plant.b),
+            a,
+            time_unit: plant.time_unit.clone(),
+        };
+        crate::modes::analyze(&ss).ok()
+    });
+    roots
+        .iter()
+        .map(|r| {
+            let Some(m) = &named else {
+                return String::new();
+            };
+            m.modes
+                .iter()
+                .min_by(|a, b| {
+                    let d = |x: &crate::modes::Mode| {
+                        let e = Complex::new(x.eigenvalue.re, x.eigenvalue.im);
+                        (e - r).norm().min((e.conj() - r).norm())
+                    };
+                    d(a).total_cmp(&d(b))
+                })
+                .map_or(String::new(), |m| m.name())
+        })
+        .collect()
 }
 
 fn nearest_index(ks: &[f64], k: f64) -> usize {

@@ -27,6 +27,7 @@ fn companion(den: &[f64], num: &[f64]) -> Loop {
         input: Signal::new("u", "1"),
         output: Signal::new("y", "1"),
         output_definition: "y".into(),
+        states: (0..n).map(|i| Signal::new(&format!("x{i}"), "1")).collect(),
         a,
         b,
         c,
