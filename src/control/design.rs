@@ -195,7 +195,7 @@ pub fn care(
             };
             let next = (&next + next.transpose()) * 0.5;
             let r = residual(a, g, q, &next);
-            if !(r < res) {
+            if r.is_nan() || r >= res {
                 break;
             }
             x = next;

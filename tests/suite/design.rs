@@ -21,9 +21,9 @@ fn a4_lqr_law_closes_through_feedback() {
     assert!(v["lqr"]["residual"].as_f64().unwrap() < 1e-12);
     // X symmetric positive definite on the weighted states, A − B K stable.
     let x: Vec<Vec<f64>> = serde_json::from_value(v["lqr"]["riccati"].clone()).unwrap();
-    for i in 0..4 {
-        for j in 0..4 {
-            assert!((x[i][j] - x[j][i]).abs() <= 1e-12 * x[i][i].abs().max(1.0));
+    for (i, row) in x.iter().enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            assert!((v - x[j][i]).abs() <= 1e-12 * row[i].abs().max(1.0));
         }
     }
     for p in v["lqr"]["closed_loop_poles"].as_array().unwrap() {
