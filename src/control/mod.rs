@@ -21,8 +21,10 @@ use crate::error::{Classify, ErrorKind};
 use crate::state_space::{OutputRow, Signal, SignalKind, StateSpace};
 use crate::transfer::{OutputContext, output};
 
+pub mod design;
 mod file;
 mod filter;
+pub mod locus;
 mod parse;
 
 pub use file::{NamedLaw, laws_in_file, parse_laws};
