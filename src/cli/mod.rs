@@ -588,6 +588,7 @@ pub fn with_feedback(
         };
         prepared.models = control::close_loops(&prepared.models, law, &ctx)
             .map_err(|e| Failure::input(format!("{label}{e}")))?;
+        prepared.actuators.extend(law.actuators.iter().cloned());
         eprintln!("note: {label}{law}");
     }
     Ok(prepared)

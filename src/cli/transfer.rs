@@ -112,6 +112,9 @@ struct ModelJson {
     margins: Vec<freq::Margins>,
     #[serde(skip_serializing_if = "Option::is_none")]
     response: Option<phugoid::state_space::TimeResponse>,
+    /// Actuator limits reached by the closed-loop response.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    saturation_events: Vec<phugoid::control::saturation::SaturationEvent>,
 }
 
 #[derive(Serialize)]
@@ -151,6 +154,7 @@ fn limit_in_unit(text: (&str, &str), name: &str, unit: &str) -> Result<(f64, f64
 pub fn run(args: &TransferArgs) -> Result<String, Failure> {
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
+    let actuators = prepared.actuators.clone();
     let mut models = prepared.models;
     if let Some(name) = &args.model_name {
         models.retain(|m| &m.name == name);
@@ -363,6 +367,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
                 &margins,
             ));
         }
+        let mut saturation_events = Vec::new();
         let response = match &args.response {
             None => None,
             Some(kind) => {
@@ -410,16 +415,54 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
                         time::Excitation::Samples { t, u }
                     }
                 };
-                let r = time::time_response(
-                    ss,
-                    inputs,
-                    outputs,
-                    &excitation,
-                    model_time(&args.duration, "--duration", &ss.time_unit, Dimension::Time)?,
-                    model_time(&args.dt, "--dt", &ss.time_unit, Dimension::Time)?,
-                    &lim,
-                )
-                .map_err(Failure::input)?;
+                let duration =
+                    model_time(&args.duration, "--duration", &ss.time_unit, Dimension::Time)?;
+                let dt = model_time(&args.dt, "--dt", &ss.time_unit, Dimension::Time)?;
+                let limited = phugoid::control::saturation::limited_actuators(ss, &actuators);
+                let r = if limited.is_empty() {
+                    time::time_response(ss, inputs, outputs, &excitation, duration, dt, &lim)
+                        .map_err(Failure::input)?
+                } else {
+                    if lim.iter().any(Option::is_some) {
+                        return Err(Failure::input(
+                            "--limit clips the reference; with actuator limits in the law, \
+                             give the limits in the law only",
+                        ));
+                    }
+                    let (r, events) = phugoid::control::saturation::saturating_response(
+                        ss,
+                        inputs,
+                        outputs,
+                        &excitation,
+                        duration,
+                        dt,
+                        &limited,
+                    )
+                    .map_err(Failure::analysis)?;
+                    eprintln!(
+                        "note: closed-loop response with the law's actuator limits applied \
+                         (fixed-step RK4); {} saturation event(s)",
+                        events.len()
+                    );
+                    for e in &events {
+                        use phugoid::control::saturation::LimitKind;
+                        let what = match e.limit {
+                            LimitKind::PositionMax => "its maximum position",
+                            LimitKind::PositionMin => "its minimum position",
+                            LimitKind::Rate => "its rate limit",
+                        };
+                        eprintln!(
+                            "note: t = {:.4} {}: {} {} {what} ({:.6})",
+                            e.time,
+                            ss.time_unit,
+                            e.element,
+                            if e.entered { "reaches" } else { "leaves" },
+                            e.value
+                        );
+                    }
+                    saturation_events.extend(events);
+                    r
+                };
                 for w in &r.warnings {
                     eprintln!("warning: {w}");
                 }
@@ -434,6 +477,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
             bode,
             margins,
             response,
+            saturation_events,
         });
     }
 

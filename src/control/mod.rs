@@ -26,6 +26,7 @@ mod file;
 mod filter;
 pub mod locus;
 mod parse;
+pub mod saturation;
 
 pub use file::{NamedLaw, laws_in_file, parse_laws};
 pub use filter::{Filter, MAX_PADE_ORDER, Realization};
@@ -52,8 +53,8 @@ pub struct Actuator {
     /// Time constant τ (s, or the model's time unit).
     pub time_constant: f64,
     /// Position and rate limits, in the input's SI unit (rad, rad/s for surfaces). Linear
-    /// analyses (modes, transfer functions, margins) do not apply them; they are checked
-    /// (min < max, rate > 0) and reported with the law.
+    /// analyses (modes, transfer functions, margins) do not apply them; closed-loop time
+    /// responses do ([`saturation`]). They are checked (min < max, rate > 0).
     pub limits: ActuatorLimits,
 }
 
@@ -534,7 +535,7 @@ impl std::fmt::Display for Law {
                 text.push_str(&format!(", rate ±{r}/s"));
             }
             if a.limits.position.is_some() || a.limits.rate.is_some() {
-                text.push_str(" (limits not applied by linear analyses)");
+                text.push_str(" (limits applied by closed-loop time responses only)");
             }
             text
         }));

@@ -271,6 +271,9 @@ pub struct PreparedModels {
     pub airspeed_m_s: Option<f64>,
     /// The trim the models were linearized at, for nonlinear models.
     pub trim: Option<Trim>,
+    /// Actuators of the control laws closed around the models (with their limits), for
+    /// time responses that apply the limits; empty for the airframe.
+    pub actuators: Vec<crate::control::Actuator>,
 }
 
 /// The linear models of an aircraft as requested: linearized (derivative models), as given
@@ -319,6 +322,7 @@ pub fn prepare_models(
                 notes,
                 airspeed_m_s: Some(trim.airspeed_m_s),
                 trim: Some(trim),
+                actuators: Vec::new(),
             }
         }
         (None, Model::StateSpace(models)) => {
@@ -333,6 +337,7 @@ pub fn prepare_models(
                 notes,
                 airspeed_m_s: None,
                 trim: None,
+                actuators: Vec::new(),
             }
         }
         (None, Model::Derivatives(ac)) => {
@@ -373,6 +378,7 @@ pub fn prepare_models(
                 notes,
                 airspeed_m_s: Some(r.airspeed_m_s),
                 trim: None,
+                actuators: Vec::new(),
             }
         }
     };

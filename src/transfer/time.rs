@@ -92,25 +92,18 @@ pub fn parse_input_csv(
     Ok((t, u))
 }
 
-/// Response of `outputs` to `excitation` of the inputs `inputs` (indices), from x(0) = 0.
-/// For `Step`/`Impulse` the grid is 0, dt, …, ≤ duration; for `Samples` it is theirs.
-/// `limits[j]` = Some((min, max)) clips input j (index into `inputs`).
-pub fn time_response(
-    ss: &StateSpace,
-    inputs: &[usize],
-    outputs: &[Output],
+/// The time grid and the input samples of `excitation` (one row per time, `n_inputs`
+/// columns): 0, dt, …, ≤ duration for a step (level `a`) or an impulse (zeros: the impulse is
+/// the initial state), or the given samples, checked to be evenly spaced.
+pub fn input_samples(
     excitation: &Excitation,
     duration: f64,
     dt: f64,
-    limits: &[Option<(f64, f64)>],
-) -> Result<TimeResponse, TransferError> {
-    let (n, m_all) = super::check_model(ss)?;
-    if inputs.is_empty() || inputs.iter().any(|&j| j >= m_all) {
-        return Err(TransferError::Invalid("no valid input chosen".to_string()));
-    }
-    let (t, u_raw): (Vec<f64>, Vec<Vec<f64>>) = match excitation {
+    n_inputs: usize,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), TransferError> {
+    Ok(match excitation {
         Excitation::Samples { t, u } => {
-            if t.len() < 2 || u.len() != t.len() || u.iter().any(|r| r.len() != inputs.len()) {
+            if t.len() < 2 || u.len() != t.len() || u.iter().any(|r| r.len() != n_inputs) {
                 return Err(TransferError::Invalid(
                     "input samples: need at least two times and one value per chosen input"
                         .to_string(),
@@ -147,10 +140,29 @@ pub fn time_response(
             } else {
                 0.0
             };
-            let u = vec![vec![level; inputs.len()]; count];
+            let u = vec![vec![level; n_inputs]; count];
             (t, u)
         }
-    };
+    })
+}
+
+/// Response of `outputs` to `excitation` of the inputs `inputs` (indices), from x(0) = 0.
+/// For `Step`/`Impulse` the grid is 0, dt, …, ≤ duration; for `Samples` it is theirs.
+/// `limits[j]` = Some((min, max)) clips input j (index into `inputs`).
+pub fn time_response(
+    ss: &StateSpace,
+    inputs: &[usize],
+    outputs: &[Output],
+    excitation: &Excitation,
+    duration: f64,
+    dt: f64,
+    limits: &[Option<(f64, f64)>],
+) -> Result<TimeResponse, TransferError> {
+    let (n, m_all) = super::check_model(ss)?;
+    if inputs.is_empty() || inputs.iter().any(|&j| j >= m_all) {
+        return Err(TransferError::Invalid("no valid input chosen".to_string()));
+    }
+    let (t, u_raw) = input_samples(excitation, duration, dt, inputs.len())?;
     let h = match excitation {
         Excitation::Samples { t, .. } => t[1] - t[0],
         _ => dt,

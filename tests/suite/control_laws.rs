@@ -380,3 +380,78 @@ fn law_files_and_their_mistakes() {
     assert!(err.contains("law `x`") && err.contains("elevon"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn closed_loop_step_with_actuator_limits_reports_each_saturation() {
+    // The pitch damper with a 0.05 s elevator actuator limited to ±2° and 20°/s: a −5°
+    // reference step ramps the elevator at the rate limit (20°/s) for 0.1 s and then holds
+    // it at −2°; both limits are reported with their times, on stderr and in the JSON.
+    let dir = std::env::temp_dir().join(format!("phugoid-sat-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let law = dir.join("lim.toml");
+    std::fs::write(
+        &law,
+        "[control_law.damper]\nfeedback = [\"elevator = 0.222*q\"]\n\
+         [control_law.damper.actuator.elevator]\ntime_constant = \"0.05s\"\n\
+         min = \"-2deg\"\nmax = \"2deg\"\nrate_limit = \"20deg/s\"\n",
+    )
+    .unwrap();
+    let args = |format: &'static str| {
+        vec![
+            "transfer".to_string(),
+            "aircraft/a4-skyhawk.toml".into(),
+            "--law".into(),
+            law.to_str().unwrap().into(),
+            "--response".into(),
+            "step".into(),
+            "--input".into(),
+            "elevator".into(),
+            "--output".into(),
+            "elevator_actuator".into(),
+            "--amplitude".into(),
+            "-5deg".into(),
+            "--duration".into(),
+            "1s".into(),
+            "--dt".into(),
+            "0.01s".into(),
+            "--format".into(),
+            format.into(),
+        ]
+    };
+    let a = args("csv");
+    let (code, out, err) = run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("elevator_actuator reaches its rate limit"),
+        "{err}"
+    );
+    assert!(
+        err.contains("elevator_actuator reaches its minimum position"),
+        "{err}"
+    );
+    let value = |t: &str| -> f64 {
+        out.lines()
+            .find(|l| l.starts_with(&format!("{t},")))
+            .unwrap()
+            .rsplit(',')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    // On the rate limit: −20°/s × t.
+    assert!((value("0.05") + 1.0f64.to_radians()).abs() < 1e-9, "{out}");
+    // At the stop.
+    assert_eq!(value("0.5"), -2.0f64.to_radians());
+    let a = args("json");
+    let (_, out, _) = run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let ev = doc["models"][0]["saturation_events"].as_array().unwrap();
+    assert_eq!(ev[0]["limit"], "rate");
+    assert_eq!(ev[1]["limit"], "rate");
+    assert_eq!(ev[1]["entered"], false);
+    assert_eq!(ev[2]["limit"], "position_min");
+    let t_stop = ev[2]["time"].as_f64().unwrap();
+    assert!((t_stop - 0.1).abs() < 2e-3, "{t_stop}");
+    std::fs::remove_dir_all(&dir).ok();
+}
