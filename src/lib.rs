@@ -39,6 +39,7 @@
 //! ```
 pub mod aero;
 pub mod aircraft;
+pub mod allocation;
 pub mod atmosphere;
 pub mod choice;
 pub mod control;

@@ -21,6 +21,7 @@ use phugoid::linear::{Form, StateSet};
 use phugoid::report::{self, Format};
 use phugoid::units::{Dimension, Quantity, UnitSystem, ValueList};
 
+mod allocate;
 mod completions;
 mod flying_qualities;
 mod init;
@@ -171,6 +172,19 @@ enum Command {
             root counts, types, times to double/half and phugoid period at every point"
     )]
     EnginePlane(orbital::PlaneArgs),
+    /// Control allocation (Durham §13.3): surface positions for demanded moments by pseudo-inverse, clipping, CGI, direct allocation or WLS; the attainable moment set.
+    #[command(after_help = "Examples:\n  \
+        phugoid allocate examples/allocation/durham-13-40.toml --moment \"l=2.8573, m=0.4560, n=0.9058\"\n      \
+            eq. 13.40: the pseudo-inverse saturates u1 and u5; clip, CGI, direct and WLS beside it\n  \
+        phugoid allocate examples/allocation/durham-13-40.toml --ams\n      \
+            the attainable moment set: volume, facets (eq. 13.52), share each method reaches\n  \
+        phugoid allocate examples/allocation/durham-13-40.toml --demands examples/allocation/demands.csv --method direct,wls --format csv\n      \
+            one output row per demand row and method, streamed; bad rows report in `status`\n  \
+        phugoid allocate --matrix \"[[0.8,-0.8,0.1],[0,0,-0.5]]\" --moments l,n --surfaces left,right,rudder --position-unit deg --limits \"-20..20deg\" --moment \"l=12, n=-3\"\n      \
+            two moments from B per degree, limits in degrees\n  \
+        phugoid allocate examples/allocation/durham-13-40.toml --rate-limits 2 --dt 0.1s --moment 0.3,0.2,0.1 --moment 0.6,0.4,0.2 --method wls\n      \
+            frame-wise: each demand is a frame, surfaces move at most rate*dt from the last")]
+    Allocate(allocate::AllocateArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -381,7 +395,19 @@ pub fn run() -> i32 {
             return if e.use_stderr() { EXIT_INPUT } else { 0 };
         }
     };
+    let mut streamed = false;
     let result = match cli.command {
+        Command::Allocate(args) => match allocate::run(&args, cli.output_file.as_deref()) {
+            Ok(Some(data)) => Ok(data),
+            Ok(None) => {
+                streamed = true;
+                Ok(String::new())
+            }
+            Err(f) => {
+                streamed = args.demands.is_some();
+                Err(f)
+            }
+        },
         Command::Linearize(args) => linearize::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
@@ -400,6 +426,7 @@ pub fn run() -> i32 {
         Err(mut f) => (f.partial.take(), Some(f)),
     };
     let written = match (data, &cli.output_file) {
+        _ if streamed => Ok(()),
         (Some(data), Some(path)) => output::write_file(path, data.as_bytes(), true),
         (Some(data), None) => output::write_stdout(&data),
         (None, _) => Ok(()),

@@ -144,6 +144,121 @@ pub fn write_stdout(data: &str) -> Result<(), Failure> {
     }
 }
 
+/// A streamed output: stdout (buffered; a closed pipe ends it quietly) or a file written
+/// atomically like [`write_file`] (a temporary file beside the target, renamed by
+/// [`Stream::finish`], removed when dropped unfinished). Memory stays flat however much is
+/// written.
+pub struct Stream {
+    sink: Sink,
+    /// The reader closed the pipe: further writes are dropped.
+    closed: bool,
+}
+
+enum Sink {
+    Stdout(std::io::BufWriter<std::io::Stdout>),
+    File {
+        writer: std::io::BufWriter<std::fs::File>,
+        tmp: PathBuf,
+        target: PathBuf,
+        done: bool,
+    },
+}
+
+impl Stream {
+    /// A stream to `target` (or stdout when `None`).
+    pub fn open(target: Option<&Path>) -> Result<Stream, Failure> {
+        let sink = match target {
+            None => Sink::Stdout(std::io::BufWriter::with_capacity(
+                1 << 16,
+                std::io::stdout(),
+            )),
+            Some(target) => {
+                check_not_input(target)?;
+                let dir = match target.parent() {
+                    Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                    _ => PathBuf::from("."),
+                };
+                let name = target.file_name().ok_or_else(|| {
+                    Failure::input(format!("{}: not a file name", target.display()))
+                })?;
+                let tmp = dir.join(format!(
+                    ".{}.{}.tmp",
+                    name.to_string_lossy(),
+                    std::process::id()
+                ));
+                let file = std::fs::File::create(&tmp).map_err(|e| {
+                    Failure::input(format!("cannot write {}: {e}", target.display()))
+                })?;
+                Sink::File {
+                    writer: std::io::BufWriter::with_capacity(1 << 16, file),
+                    tmp,
+                    target: target.to_path_buf(),
+                    done: false,
+                }
+            }
+        };
+        Ok(Stream {
+            sink,
+            closed: false,
+        })
+    }
+
+    /// Write text; a closed stdout pipe is not an error (the rest is dropped).
+    pub fn write(&mut self, text: &str) -> Result<(), Failure> {
+        if self.closed {
+            return Ok(());
+        }
+        let r = match &mut self.sink {
+            Sink::Stdout(w) => w.write_all(text.as_bytes()),
+            Sink::File { writer, .. } => writer.write_all(text.as_bytes()),
+        };
+        match r {
+            Ok(()) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+                self.closed = true;
+                Ok(())
+            }
+            Err(e) => Err(Failure::analysis(format!("cannot write the output: {e}"))),
+        }
+    }
+
+    /// Flush, and for a file rename it into place.
+    pub fn finish(mut self) -> Result<(), Failure> {
+        match &mut self.sink {
+            Sink::Stdout(w) => match w.flush() {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe && !self.closed => {
+                    Err(Failure::analysis(format!("cannot write the output: {e}")))
+                }
+                _ => Ok(()),
+            },
+            Sink::File {
+                writer,
+                tmp,
+                target,
+                done,
+            } => {
+                let r = writer
+                    .flush()
+                    .and_then(|()| writer.get_ref().sync_all())
+                    .and_then(|()| std::fs::rename(&*tmp, &*target));
+                *done = r.is_ok();
+                r.map_err(|e| Failure::analysis(format!("cannot write {}: {e}", target.display())))
+            }
+        }
+    }
+}
+
+impl Drop for Stream {
+    fn drop(&mut self) {
+        if let Sink::File {
+            tmp, done: false, ..
+        } = &self.sink
+        {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,6 +2,7 @@
 
 mod aircraft_files;
 mod aircraft_schema;
+mod allocation;
 mod atmosphere;
 mod bad_corpus;
 mod cli_ergonomics;

@@ -1,0 +1,688 @@
+//! `phugoid allocate`: control allocation (Durham §13.3). Reads the problem (a TOML file's
+//! `[allocation]` table and/or `--matrix`, `--limits`, …), calls
+//! [`phugoid::allocation`] for each demand and method, and renders one row per demand and
+//! method. `--demands FILE.csv` is streamed: a row is read, allocated and written before the
+//! next is read, so memory stays flat; a bad row gets its error in the `status` column and
+//! the stream goes on (exit code 2 at the end).
+
+use std::io::BufRead;
+use std::path::PathBuf;
+
+use clap::Args;
+use serde::Deserialize;
+
+use super::output::{self, Stream};
+use super::{Failure, choice};
+use phugoid::allocation::{
+    self, Allocation, AllocationError, Allocator, Effectiveness, Method, Params, PositionUnit,
+    Problem, RateLimits, Verdict, Workspace,
+};
+use phugoid::choice::Choice;
+use phugoid::report::{self, DataTable, Format, Value};
+use phugoid::units::{Dimension, Quantity, UnitSystem};
+
+#[derive(Args)]
+pub struct AllocateArgs {
+    /// Problem file (TOML) with an [allocation] table (docs/output.md); flags override it.
+    pub file: Option<PathBuf>,
+    /// The effectiveness matrix B, one bracketed row per moment: "[[b11,b12,...],[b21,...]]"
+    /// (moments per unit of surface position, see --position-unit).
+    #[arg(long, allow_hyphen_values = true)]
+    pub matrix: Option<String>,
+    /// Surface names, comma-separated (default u1, u2, ...).
+    #[arg(long)]
+    pub surfaces: Option<String>,
+    /// Moment names, comma-separated (default l,m,n; l,n for two rows).
+    #[arg(long)]
+    pub moments: Option<String>,
+    /// Position limits: MIN..MAX for every surface, a list of them in surface order, or
+    /// NAME=MIN..MAX, ... (quantities: -25deg..25deg; bare numbers in --position-unit).
+    #[arg(long, allow_hyphen_values = true)]
+    pub limits: Option<String>,
+    /// Rate limits for frame-wise allocation (R, a list, or NAME=R; 100deg/s, bare numbers
+    /// in position unit per second); needs --dt. Each demand row is one frame.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rate_limits: Option<String>,
+    /// Frame time step with --rate-limits, e.g. 0.01s.
+    #[arg(long, allow_hyphen_values = true, value_parser = super::quantity)]
+    pub dt: Option<Quantity>,
+    /// Unit of surface positions: B is per this unit, bare limits are in it, positions are
+    /// printed in it [default: rad, or the file's position_unit].
+    #[arg(long, value_parser = choice::<PositionUnit>(), ignore_case = true)]
+    pub position_unit: Option<PositionUnit>,
+    /// One demanded moment, "l=0.1, m=-0.2, n=0" (unnamed moments 0) or "0.1,-0.2,0";
+    /// repeatable (one frame each).
+    #[arg(long, allow_hyphen_values = true)]
+    pub moment: Vec<String>,
+    /// A CSV file of demands (`-`: stdin), one per row, columns named by moment (a header
+    /// row) or in moment order; streamed, one output row per input row and method.
+    #[arg(long, value_name = "FILE.csv")]
+    pub demands: Option<PathBuf>,
+    /// Method: pinv, clip, cgi, direct, wls, or all.
+    #[arg(long, default_value = "all", value_parser = method_list)]
+    pub method: MethodList,
+    /// Diagonal control weights W (weighted pseudo-inverse eq. 13.45; W_u of wls): one
+    /// value, a list, or NAME=W.
+    #[arg(long)]
+    pub weights: Option<String>,
+    /// WLS: weight gamma of the moment error against the control size.
+    #[arg(long, default_value_t = 1e6, value_parser = super::finite)]
+    pub gamma: f64,
+    /// The attainable moment set: volume, vertices, facets (eqs. 13.46-13.58) and the share
+    /// of it each method reaches (pinv exactly, the others by Monte Carlo).
+    #[arg(long)]
+    pub ams: bool,
+    /// Monte Carlo samples of --ams (fixed seed: deterministic).
+    #[arg(long, default_value_t = 20_000)]
+    pub samples: usize,
+    /// Output format.
+    #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
+    pub format: Format,
+}
+
+/// The methods of `--method`.
+#[derive(Clone, Debug)]
+pub struct MethodList(pub Vec<Method>);
+
+fn method_list(text: &str) -> Result<MethodList, String> {
+    if text.eq_ignore_ascii_case("all") {
+        return Ok(MethodList(Method::ALL.to_vec()));
+    }
+    text.split(',')
+        .map(|t| {
+            Method::from_name(t.trim())
+                .ok_or_else(|| format!("`{t}`: methods are pinv, clip, cgi, direct, wls, all"))
+        })
+        .collect::<Result<_, _>>()
+        .map(MethodList)
+}
+
+/// The `[allocation]` table of a problem file.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct FileProblem {
+    #[serde(rename = "B")]
+    b: Option<Vec<Vec<f64>>>,
+    surfaces: Option<Vec<String>>,
+    moments: Option<Vec<String>>,
+    position_unit: Option<String>,
+    min: Option<Vec<f64>>,
+    max: Option<Vec<f64>>,
+    limits: Option<String>,
+    rate: Option<Vec<f64>>,
+    dt_s: Option<f64>,
+    weights: Option<Vec<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    allocation: FileProblem,
+}
+
+fn names(text: &str) -> Vec<String> {
+    text.split(',').map(|s| s.trim().to_string()).collect()
+}
+
+fn lib(e: AllocationError) -> Failure {
+    Failure::of(e)
+}
+
+/// The allocator and the position unit of the arguments.
+fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
+    let file = match &args.file {
+        Some(path) => {
+            let (name, text) = output::read_input(path)?;
+            toml::from_str::<File>(&text)
+                .map_err(|e| Failure::input(format!("{name}: {e}")))?
+                .allocation
+        }
+        None => FileProblem::default(),
+    };
+    let unit = match (args.position_unit, &file.position_unit) {
+        (Some(u), _) => u,
+        (None, Some(t)) => PositionUnit::from_name(t)
+            .ok_or_else(|| Failure::input(format!("position_unit `{t}`: one of rad, deg, none")))?,
+        (None, None) => PositionUnit::Rad,
+    };
+    let rows = match (&args.matrix, file.b) {
+        (Some(t), _) => allocation::parse_matrix(t).map_err(lib)?,
+        (None, Some(b)) => b,
+        (None, None) => {
+            return Err(Failure::input(
+                "no effectiveness matrix: give --matrix \"[[...],[...]]\" or a file with \
+                 [allocation] B = [[...]]",
+            ));
+        }
+    };
+    let mut b = Effectiveness::from_rows(&rows).map_err(lib)?;
+    if let Some(s) = args.surfaces.as_deref().map(names).or(file.surfaces) {
+        b = b.with_surfaces(s).map_err(lib)?;
+    }
+    if let Some(m) = args.moments.as_deref().map(names).or(file.moments) {
+        b = b.with_moments(m).map_err(lib)?;
+    }
+    let (min, max) = match (
+        args.limits.as_deref().or(file.limits.as_deref()),
+        file.min,
+        file.max,
+    ) {
+        (Some(t), _, _) => allocation::parse_limits(t, &b, unit).map_err(lib)?,
+        (None, Some(lo), Some(hi)) => (lo, hi),
+        _ => {
+            return Err(Failure::input(
+                "no position limits: give --limits MIN..MAX (or min/max in the file)",
+            ));
+        }
+    };
+    let n = b.surfaces_len();
+    let mut problem = Problem::new(b, min, max).map_err(lib)?;
+    let rates = match (&args.rate_limits, file.rate) {
+        (Some(t), _) => Some(allocation::parse_rates(t, &problem.b, unit).map_err(lib)?),
+        (None, r) => r,
+    };
+    if let Some(rate) = rates {
+        let dt = match (&args.dt, file.dt_s) {
+            (Some(q), _) => q
+                .to_si(Dimension::Time, UnitSystem::Si)
+                .map_err(|e| Failure::input(format!("--dt: {e}")))?,
+            (None, Some(dt)) => dt,
+            (None, None) => return Err(Failure::input("rate limits need a frame time step: --dt")),
+        };
+        problem = problem.with_rates(RateLimits { rate, dt }).map_err(lib)?;
+    }
+    let mut params = Params::default();
+    params.weights = match (&args.weights, file.weights) {
+        (Some(t), _) => Some(weights(t, &problem.b)?),
+        (None, w) => w,
+    };
+    params.wls.gamma = args.gamma;
+    let _ = n;
+    Ok((Allocator::new(problem, params).map_err(lib)?, unit))
+}
+
+fn weights(text: &str, b: &Effectiveness) -> Result<Vec<f64>, Failure> {
+    // Same shapes as rates, pure numbers.
+    allocation::parse_rates(text, b, PositionUnit::None).map_err(lib)
+}
+
+/// The output columns: row, method, status, demand, achieved, verdicts, positions.
+fn columns(alloc: &Allocator, unit: PositionUnit) -> Vec<String> {
+    let b = &alloc.problem().b;
+    let mut c: Vec<String> = ["row", "method", "status"].map(String::from).to_vec();
+    c.extend(b.moments.iter().map(|m| format!("{m}_demand")));
+    c.extend(b.moments.iter().cloned());
+    c.extend(
+        [
+            "error",
+            "reached",
+            "admissible",
+            "attainable",
+            "scale",
+            "saturated",
+            "iterations",
+        ]
+        .map(String::from),
+    );
+    c.extend(b.surfaces.iter().map(|s| format!("{s}{}", unit.suffix())));
+    c
+}
+
+/// One output row (`demand` empty and `result` an error for a bad input row).
+fn row(
+    index: usize,
+    method: Method,
+    demand: &[f64],
+    result: Result<&Allocation, &AllocationError>,
+    m: usize,
+    n: usize,
+) -> Vec<Value> {
+    let mut r: Vec<Value> = vec![index.to_string().into(), method.name().into()];
+    match result {
+        Ok(a) => {
+            r.push("ok".into());
+            r.extend(demand.iter().map(|&x| Value::Number(x)));
+            r.extend(a.achieved.iter().map(|&x| Value::Number(x)));
+            r.push(a.error.into());
+            r.push(a.reached.to_string().into());
+            r.push(a.admissible.to_string().into());
+            r.push(match a.attainable {
+                Some(v) => v.to_string().into(),
+                None => Value::Empty,
+            });
+            r.push(a.scale.map_or(Value::Empty, Value::Number));
+            r.push(a.saturated.to_string().into());
+            r.push(a.iterations.to_string().into());
+            r.extend(a.u.iter().map(|&x| Value::Number(x)));
+        }
+        Err(e) => {
+            r.push(e.to_string().into());
+            r.extend(std::iter::repeat_n(Value::Empty, 2 * m + 7 + n));
+        }
+    }
+    r
+}
+
+/// Allocates rows with every method, keeping each method's previous positions (frames).
+struct Runner<'a> {
+    alloc: &'a Allocator,
+    methods: &'a [Method],
+    previous: Vec<Vec<f64>>,
+    out: Allocation,
+    ws: Workspace,
+    framewise: bool,
+}
+
+impl<'a> Runner<'a> {
+    fn new(alloc: &'a Allocator, methods: &'a [Method]) -> Self {
+        let p = alloc.problem();
+        let (m, n) = (p.b.rows, p.b.surfaces_len());
+        let start: Vec<f64> = (0..n).map(|j| 0.0f64.clamp(p.min[j], p.max[j])).collect();
+        Runner {
+            alloc,
+            methods,
+            previous: vec![start; methods.len()],
+            out: Allocation::new(n, m),
+            ws: Workspace::new(n),
+            framewise: p.rate.is_some(),
+        }
+    }
+
+    /// The rows of one demand (or of a bad input row).
+    fn rows(
+        &mut self,
+        index: usize,
+        demand: Result<Vec<f64>, AllocationError>,
+    ) -> (Vec<Vec<Value>>, bool) {
+        let p = self.alloc.problem();
+        let (m, n) = (p.b.rows, p.b.surfaces_len());
+        let mut rows = Vec::with_capacity(self.methods.len());
+        let mut bad = false;
+        for (k, &method) in self.methods.iter().enumerate() {
+            let previous = self.framewise.then_some(self.previous[k].as_slice());
+            let r = demand.as_ref().map_err(Clone::clone).and_then(|d| {
+                self.alloc
+                    .allocate_into(
+                        method,
+                        d,
+                        previous,
+                        Verdict::Compute,
+                        &mut self.out,
+                        &mut self.ws,
+                    )
+                    .map(|()| d.clone())
+            });
+            match r {
+                Ok(d) => {
+                    rows.push(row(index, method, &d, Ok(&self.out), m, n));
+                    self.previous[k].copy_from_slice(&self.out.u);
+                }
+                Err(e) => {
+                    bad = true;
+                    rows.push(row(index, method, &[], Err(&e), m, n));
+                }
+            }
+        }
+        (rows, bad)
+    }
+}
+
+pub fn run(
+    args: &AllocateArgs,
+    output_file: Option<&std::path::Path>,
+) -> Result<Option<String>, Failure> {
+    let (alloc, unit) = build(args)?;
+    if let Some(path) = &args.demands {
+        if !args.moment.is_empty() || args.ams {
+            return Err(Failure::input(
+                "--demands streams its rows alone: leave out --moment and --ams",
+            ));
+        }
+        stream(args, &alloc, unit, path, output_file)?;
+        return Ok(None);
+    }
+    let moments = &alloc.problem().b.moments;
+    let mut table = DataTable {
+        title: "Allocation (Durham §13.3)".into(),
+        columns: columns(&alloc, unit),
+        rows: Vec::new(),
+    };
+    let mut runner = Runner::new(&alloc, &args.method.0);
+    for (i, text) in args.moment.iter().enumerate() {
+        let d = allocation::parse_demand(text, moments).map_err(lib)?;
+        let (rows, _) = runner.rows(i + 1, Ok(d));
+        table.rows.extend(rows);
+    }
+    if !args.ams && table.rows.is_empty() {
+        return Err(Failure::input(
+            "nothing to do: give --moment \"l=..., m=..., n=...\", --demands FILE.csv or --ams",
+        ));
+    }
+    let ams = args
+        .ams
+        .then(|| ams_report(&alloc, &args.method.0, args.samples));
+    Ok(Some(render(args.format, &table, ams.as_ref(), &alloc)?))
+}
+
+/// The `--ams` results.
+#[derive(serde::Serialize)]
+struct AmsReport {
+    ams: allocation::Ams,
+    /// Exact share of Φ the unclipped pseudo-inverse reaches.
+    pinv_fraction_exact: f64,
+    reach: Vec<allocation::Reach>,
+}
+
+fn ams_report(alloc: &Allocator, methods: &[Method], samples: usize) -> AmsReport {
+    let phi = allocation::ams(alloc.problem());
+    let exact = allocation::pinv_reachable_volume(alloc) / phi.volume;
+    let reach = methods
+        .iter()
+        .map(|&m| allocation::reach_fraction(alloc, &phi, m, samples, 16))
+        .collect();
+    AmsReport {
+        ams: phi,
+        pinv_fraction_exact: exact,
+        reach,
+    }
+}
+
+fn ams_tables(r: &AmsReport, alloc: &Allocator) -> Vec<DataTable> {
+    let b = &alloc.problem().b;
+    let what = if r.ams.moments == 3 { "volume" } else { "area" };
+    let mut summary = DataTable::new(
+        format!(
+            "Attainable moment set: {} facets, {} vertices",
+            r.ams.facets.len(),
+            r.ams.vertices.len()
+        ),
+        &["quantity", "value"],
+    );
+    summary.rows.push(vec![
+        format!("{what} (pyramid sum)").into(),
+        r.ams.volume.into(),
+    ]);
+    summary.rows.push(vec![
+        format!("{what} (zonotope formula)").into(),
+        r.ams.volume_check.into(),
+    ]);
+    summary.rows.push(vec![
+        "pinv share (exact)".into(),
+        r.pinv_fraction_exact.into(),
+    ]);
+    let mut reach = DataTable::new(
+        "Share of the set each method reaches (Monte Carlo)",
+        &[
+            "method",
+            "fraction",
+            "std_error",
+            "samples_inside",
+            "volume_mc",
+            "volume_mc_std_error",
+        ],
+    );
+    for x in &r.reach {
+        reach.rows.push(vec![
+            x.method.name().into(),
+            x.fraction.into(),
+            x.std_error.into(),
+            x.inside.to_string().into(),
+            x.volume.into(),
+            x.volume_std_error.into(),
+        ]);
+    }
+    vec![summary, reach, facet_table(r, b)]
+}
+
+fn facet_table(r: &AmsReport, b: &Effectiveness) -> DataTable {
+    let m = b.rows;
+    let mut cols: Vec<String> = vec!["facet".into(), "free".into()];
+    cols.extend(b.moments.iter().map(|x| format!("normal_{x}")));
+    cols.extend(["offset".into(), "area".into(), "limits".into()]);
+    let mut t = DataTable {
+        title: "Facets (limits: + upper, - lower, 0 free)".into(),
+        columns: cols,
+        rows: Vec::new(),
+    };
+    for (k, f) in r.ams.facets.iter().enumerate() {
+        let free = if m == 3 {
+            format!("{} {}", b.surfaces[f.free[0]], b.surfaces[f.free[1]])
+        } else {
+            b.surfaces[f.free[0]].clone()
+        };
+        let mut row: Vec<Value> = vec![(k + 1).to_string().into(), free.into()];
+        row.extend(f.normal[..m].iter().map(|&x| Value::Number(x)));
+        row.push(f.offset.into());
+        row.push(f.area.into());
+        let signs: String = f
+            .limits
+            .iter()
+            .map(|&l| match l {
+                1 => '+',
+                -1 => '-',
+                _ => '0',
+            })
+            .collect();
+        row.push(signs.into());
+        t.rows.push(row);
+    }
+    t
+}
+
+fn render(
+    format: Format,
+    table: &DataTable,
+    ams: Option<&AmsReport>,
+    alloc: &Allocator,
+) -> Result<String, Failure> {
+    match format {
+        Format::Table => {
+            let mut tables = Vec::new();
+            if !table.rows.is_empty() {
+                tables.push(table.clone());
+            }
+            if let Some(r) = ams {
+                tables.extend(ams_tables(r, alloc));
+            }
+            Ok(report::render_tables(&tables))
+        }
+        Format::Csv => {
+            let t = match ams {
+                Some(_) if !table.rows.is_empty() => {
+                    return Err(Failure::input(
+                        "--format csv writes one table: give --ams or --moment, not both",
+                    ));
+                }
+                Some(r) => facet_table(r, &alloc.problem().b),
+                None => table.clone(),
+            };
+            report::render_csv(&t).map_err(Failure::analysis)
+        }
+        Format::Json => {
+            let rows: Vec<serde_json::Map<String, serde_json::Value>> = table
+                .rows
+                .iter()
+                .map(|r| json_row(&table.columns, r))
+                .collect();
+            let mut doc = serde_json::Map::new();
+            doc.insert("allocations".into(), rows.into());
+            if let Some(r) = ams {
+                let v = serde_json::to_value(r).map_err(Failure::analysis)?;
+                if let serde_json::Value::Object(o) = v {
+                    doc.extend(o);
+                }
+            }
+            report::render_json(&doc).map_err(Failure::analysis)
+        }
+    }
+}
+
+fn json_row(columns: &[String], row: &[Value]) -> serde_json::Map<String, serde_json::Value> {
+    columns
+        .iter()
+        .zip(row)
+        .map(|(c, v)| {
+            let j = match v {
+                Value::Number(x) => serde_json::Value::from(*x),
+                Value::Text(t) if c == "row" || c == "saturated" || c == "iterations" => t
+                    .parse::<u64>()
+                    .map_or(serde_json::Value::Null, serde_json::Value::from),
+                Value::Text(t) if t == "true" || t == "false" => {
+                    serde_json::Value::Bool(t == "true")
+                }
+                Value::Text(t) => serde_json::Value::from(t.clone()),
+                Value::Empty => serde_json::Value::Null,
+            };
+            (c.clone(), j)
+        })
+        .collect()
+}
+
+fn cell(v: &Value) -> String {
+    match v {
+        Value::Number(x) => phugoid::units::format_number_exact(*x),
+        Value::Text(t) => t.clone(),
+        Value::Empty => String::new(),
+    }
+}
+
+/// Stream `--demands`: read a row, allocate, write, repeat.
+fn stream(
+    args: &AllocateArgs,
+    alloc: &Allocator,
+    unit: PositionUnit,
+    path: &std::path::Path,
+    output_file: Option<&std::path::Path>,
+) -> Result<(), Failure> {
+    let name = path.display().to_string();
+    let reader: Box<dyn BufRead> = if name == "-" {
+        Box::new(std::io::BufReader::new(std::io::stdin()))
+    } else {
+        output::register_input(path);
+        Box::new(std::io::BufReader::new(std::fs::File::open(path).map_err(
+            |e| Failure::input(format!("cannot read {name}: {e}")),
+        )?))
+    };
+    let moments = alloc.problem().b.moments.clone();
+    let m = moments.len();
+    let columns = columns(alloc, unit);
+    let mut out = Stream::open(output_file)?;
+    let csv_line = |cells: &mut dyn Iterator<Item = String>| -> String {
+        let mut w = csv::WriterBuilder::new().from_writer(Vec::with_capacity(256));
+        let v: Vec<String> = cells.collect();
+        let _ = w.write_record(&v);
+        String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+    };
+    match args.format {
+        Format::Csv => out.write(&csv_line(&mut columns.iter().cloned()))?,
+        Format::Table => out.write(&fixed_width(&columns))?,
+        Format::Json => out.write("[\n")?,
+    }
+    let mut runner = Runner::new(alloc, &args.method.0);
+    let mut order: Option<Vec<usize>> = None; // input column of each moment
+    let (mut index, mut bad_rows, mut first_json) = (0usize, 0usize, true);
+    for (line_no, line) in reader.lines().enumerate() {
+        let line = line.map_err(|e| Failure::input(format!("cannot read {name}: {e}")))?;
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if line.trim().is_empty() {
+            continue;
+        }
+        if line_no == 0 && fields.iter().any(|f| f.parse::<f64>().is_err()) {
+            // A header: moment columns by name.
+            let idx = moments
+                .iter()
+                .map(|mo| {
+                    fields
+                        .iter()
+                        .position(|f| f.eq_ignore_ascii_case(mo))
+                        .ok_or_else(|| {
+                            Failure::input(format!("{name}: the header has no column `{mo}`"))
+                        })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            order = Some(idx);
+            continue;
+        }
+        index += 1;
+        let demand = parse_row(&fields, order.as_deref(), m, &moments, index);
+        let (rows, bad) = runner.rows(index, demand);
+        bad_rows += bad as usize;
+        for r in rows {
+            match args.format {
+                Format::Csv => out.write(&csv_line(&mut r.iter().map(cell)))?,
+                Format::Table => {
+                    let cells: Vec<String> = r
+                        .iter()
+                        .map(|v| match v {
+                            Value::Number(x) => phugoid::units::format_number(*x),
+                            v => cell(v),
+                        })
+                        .collect();
+                    out.write(&fixed_width(&cells))?
+                }
+                Format::Json => {
+                    let obj = serde_json::Value::Object(json_row(&columns, &r));
+                    let sep = if first_json { "" } else { ",\n" };
+                    first_json = false;
+                    out.write(&format!("{sep}  {obj}"))?
+                }
+            }
+        }
+    }
+    if args.format == Format::Json {
+        out.write(if first_json { "]\n" } else { "\n]\n" })?;
+    }
+    out.finish()?;
+    if bad_rows > 0 {
+        return Err(Failure::input(format!(
+            "{bad_rows} of {index} rows of {name} could not be allocated (see the status column)"
+        )));
+    }
+    Ok(())
+}
+
+fn parse_row(
+    fields: &[&str],
+    order: Option<&[usize]>,
+    m: usize,
+    moments: &[String],
+    index: usize,
+) -> Result<Vec<f64>, AllocationError> {
+    let needed = order.map_or(m, |o| o.iter().max().map_or(0, |x| x + 1));
+    if fields.len() < needed {
+        return Err(AllocationError::Count {
+            what: format!("row {index}"),
+            found: fields.len(),
+            expected: needed,
+        });
+    }
+    (0..m)
+        .map(|i| {
+            let f = fields[order.map_or(i, |o| o[i])];
+            match f.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                Ok(_) => Err(AllocationError::NonFinite {
+                    what: format!("row {index}: the demanded {}", moments[i]),
+                }),
+                Err(_) => Err(AllocationError::Syntax {
+                    text: f.to_string(),
+                    reason: format!("row {index}: not a number"),
+                }),
+            }
+        })
+        .collect()
+}
+
+/// A line of fixed-width columns (streamed tables cannot measure their columns first).
+fn fixed_width(cells: &[String]) -> String {
+    let mut s = String::new();
+    for (i, c) in cells.iter().enumerate() {
+        if i > 0 {
+            s.push(' ');
+        }
+        let w = if i == 2 { 6 } else { 11 };
+        s.push_str(&format!("{c:>w$}"));
+    }
+    s.push('\n');
+    s
+}
