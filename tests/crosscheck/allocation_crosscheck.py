@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""Cross-check `phugoid allocate` (issue #16) against scipy on random problems.
+
+Problems: B with m = 3 rows (80 %) or m = 2 (20 %), n = 3..20 surfaces, entries uniform in
+[-1, 1]; limits lo in [-1, -0.05], hi in [0.05, 1] (one problem in ten has some one-sided
+limits, lo = 0). Per problem six demands: random directions scaled to s * c*(dir) with
+s in {0.3, 0.8, 0.98, 1.02, 1.5, 3}, c* the largest attainable scale from an LP.
+
+Checked, per demand (phugoid's values from `--format csv`):
+* attainability: scipy `linprog` (HiGHS) max c s.t. B u = c d, lo <= u <= hi; verdict
+  c* >= 1 against phugoid's `attainable`, and c* against phugoid's `scale` (relative);
+* direct allocation: B u = d when attainable, = c* d when not (the boundary in d's
+  direction); positions within limits;
+* WLS: scipy `lsq_linear` (method bvls, tol 1e-13) on the same objective
+  [sqrt(gamma) B; I] u ~ [sqrt(gamma) d; 0] within the limits: achieved moments and u;
+* pinv / clip / cgi: numpy reference implementations (np.linalg.pinv; the cascade with the
+  least-squares inverse of the free columns), achieved moments.
+Per problem: the AMS volume (area for m = 2) against scipy ConvexHull of the 2^n vertices
+(n <= 12) and the determinant formula (all n), and for 100 problems (n <= 12) the pinv share
+and the volume against an independent numpy Monte Carlo (ConvexHull membership), within 4
+standard errors.
+
+Not needed by `cargo test`. From the repository root after `cargo build --release`:
+
+    /work/venv/bin/python tests/crosscheck/allocation_crosscheck.py [--count 1000]
+"""
+import csv
+import io
+import itertools
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+from scipy.optimize import linprog, lsq_linear
+from scipy.spatial import ConvexHull
+
+PHUGOID = os.environ.get("PHUGOID", "target/release/phugoid")
+GAMMA = 1e6
+SCALES = [0.3, 0.8, 0.98, 1.02, 1.5, 3.0]
+
+
+def c_star(B, d, lo, hi):
+    m, n = B.shape
+    c = np.zeros(n + 1)
+    c[-1] = -1.0
+    aeq = np.hstack([B, -d[:, None]])
+    res = linprog(c, A_eq=aeq, b_eq=np.zeros(m), bounds=list(zip(lo, hi)) + [(0, None)],
+                  method="highs")
+    assert res.status == 0, res.message
+    return res.x[-1], res.x[:n]
+
+
+def cgi(B, d, lo, hi):
+    n = B.shape[1]
+    free = np.ones(n, bool)
+    u = np.zeros(n)
+    while True:
+        r = d - B[:, ~free] @ u[~free]
+        u[free] = np.linalg.pinv(B[:, free], rcond=1e-12) @ r
+        tol = 1e-12 * np.maximum(hi - lo, 1.0)
+        viol = free & ((u < lo - tol) | (u > hi + tol))
+        u = np.where(free & ~viol, np.clip(u, lo, hi), u)
+        if not viol.any():
+            return u
+        u = np.where(viol, np.clip(u, lo, hi), u)
+        free &= ~viol
+        if not free.any():
+            return u
+
+
+def zonotope_volume(B, lo, hi):
+    m, n = B.shape
+    w = hi - lo
+    return sum(abs(np.linalg.det(B[:, list(c)])) * np.prod(w[list(c)])
+               for c in itertools.combinations(range(n), m))
+
+
+def run(args, cwd=None):
+    p = subprocess.run([PHUGOID, "allocate", *args], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(p.stderr)
+    return p.stdout
+
+
+def main():
+    count = 1000
+    if "--count" in sys.argv:
+        count = int(sys.argv[sys.argv.index("--count") + 1])
+    rng = np.random.default_rng(20261216)
+    worst = {k: 0.0 for k in ["scale_rel", "direct_in", "direct_out", "wls_moment", "wls_u",
+                              "pinv", "clip", "cgi", "vol_hull_rel", "vol_det_rel"]}
+    verdicts = agree = 0
+    mc_checks = mc_fail = 0
+    mc_worst_sigma = 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(count):
+            m = 2 if rng.random() < 0.2 else 3
+            n = int(rng.integers(3, 21))
+            B = rng.uniform(-1, 1, (m, n))
+            lo = -rng.uniform(0.05, 1, n)
+            hi = rng.uniform(0.05, 1, n)
+            if k % 10 == 9:
+                lo[rng.random(n) < 0.3] = 0.0
+            demands, cs = [], []
+            for s in SCALES:
+                v = rng.normal(size=m)
+                v /= np.linalg.norm(v)
+                cv, _ = c_star(B, v, lo, hi)
+                demands.append(s * cv * v)
+                cs.append(1.0 / s)
+            mat = "[" + ",".join("[" + ",".join(repr(float(x)) for x in r) + "]" for r in B) + "]"
+            limits = ",".join(f"{float(a)!r}..{float(b)!r}" for a, b in zip(lo, hi))
+            dpath = os.path.join(tmp, "d.csv")
+            with open(dpath, "w") as f:
+                for d in demands:
+                    f.write(",".join(repr(float(x)) for x in d) + "\n")
+            common = ["--matrix", mat, "--limits", limits, "--position-unit", "none"]
+            out = run(common + ["--demands", dpath, "--format", "csv"])
+            rows = list(csv.DictReader(io.StringIO(out)))
+            names = [f"u{j + 1}" for j in range(n)]
+            mom = ["l", "m", "n"] if m == 3 else ["l", "n"]
+            for i, d in enumerate(demands):
+                by = {r["method"]: r for r in rows if int(r["row"]) == i + 1}
+                att = cs[i] >= 1.0
+                u = {meth: np.array([float(by[meth][x]) for x in names]) for meth in by}
+                ach = {meth: np.array([float(by[meth][x]) for x in mom]) for meth in by}
+                verdicts += 1
+                agree += (by["direct"]["attainable"] == "true") == att
+                scale = float(by["direct"]["scale"])
+                worst["scale_rel"] = max(worst["scale_rel"], abs(scale - cs[i]) / cs[i])
+                # Direct: d or c* d.
+                target = d if att else cs[i] * d
+                key = "direct_in" if att else "direct_out"
+                err = np.linalg.norm(ach["direct"] - target) / max(1, np.linalg.norm(d))
+                worst[key] = max(worst[key], err)
+                assert np.all(u["direct"] >= lo - 1e-12) and np.all(u["direct"] <= hi + 1e-12)
+                # WLS against lsq_linear on the same objective.
+                A = np.vstack([np.sqrt(GAMMA) * B, np.eye(n)])
+                b = np.concatenate([np.sqrt(GAMMA) * d, np.zeros(n)])
+                ref = lsq_linear(A, b, bounds=(lo, hi), method="bvls", tol=1e-13).x
+                worst["wls_moment"] = max(worst["wls_moment"], np.abs(B @ ref - ach["wls"]).max())
+                worst["wls_u"] = max(worst["wls_u"], np.abs(ref - u["wls"]).max())
+                # pinv, clip, cgi against numpy.
+                up = np.linalg.pinv(B) @ d
+                worst["pinv"] = max(worst["pinv"], np.abs(up - u["pinv"]).max())
+                worst["clip"] = max(worst["clip"], np.abs(B @ np.clip(up, lo, hi) - ach["clip"]).max())
+                worst["cgi"] = max(worst["cgi"], np.abs(B @ cgi(B, d, lo, hi) - ach["cgi"]).max())
+            # AMS volume.
+            ams = json.loads(run(common + ["--ams", "--format", "json", "--method", "pinv",
+                                           "--samples", "2000"]))
+            vol = ams["ams"]["volume"]
+            det = zonotope_volume(B, lo, hi)
+            worst["vol_det_rel"] = max(worst["vol_det_rel"], abs(vol - det) / det)
+            if n <= 12:
+                pts = np.array([B @ np.where(bits, hi, lo)
+                                for bits in itertools.product([False, True], repeat=n)])
+                hull = ConvexHull(pts)
+                worst["vol_hull_rel"] = max(worst["vol_hull_rel"], abs(vol - hull.volume) / hull.volume)
+                if mc_checks < 100 and m == 3:
+                    mc_checks += 1
+                    N = 20000
+                    box_lo, box_hi = pts.min(0), pts.max(0)
+                    x = rng.uniform(box_lo, box_hi, (N, m))
+                    inside = np.all(x @ hull.equations[:, :m].T + hull.equations[:, m] <= 1e-12, axis=1)
+                    P = np.linalg.pinv(B)
+                    uu = x[inside] @ P.T
+                    ok = np.all((uu >= lo - 1e-12) & (uu <= hi + 1e-12), axis=1)
+                    f = ok.mean()
+                    se = np.sqrt(f * (1 - f) / inside.sum())
+                    exact = ams["pinv_fraction_exact"]
+                    pin = inside.mean()
+                    vmc = np.prod(box_hi - box_lo) * pin
+                    vse = np.prod(box_hi - box_lo) * np.sqrt(pin * (1 - pin) / N)
+                    sig = max(abs(f - exact) / max(se, 1e-12), abs(vmc - vol) / vse)
+                    mc_worst_sigma = max(mc_worst_sigma, sig)
+                    mc_fail += sig > 4
+            if (k + 1) % 100 == 0:
+                print(f"{k + 1} problems", file=sys.stderr)
+    summary = {
+        "problems": count,
+        "demands": verdicts,
+        "attainability_agree": int(agree),
+        "worst": {k: float(v) for k, v in worst.items()},
+        "mc_checks": mc_checks,
+        "mc_outside_4_sigma": int(mc_fail),
+        "mc_worst_sigma": float(mc_worst_sigma),
+    }
+    print(json.dumps(summary, indent=2))
+    ok = (agree == verdicts and worst["direct_in"] < 1e-9 and worst["pinv"] < 1e-9
+          and worst["clip"] < 1e-9 and worst["cgi"] < 1e-9 and worst["vol_det_rel"] < 1e-9
+          and worst["vol_hull_rel"] < 1e-9 and mc_fail <= 1)
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
