@@ -17,7 +17,8 @@
 //!    and state-space models);
 //! 6. [`linear`] (Durham ch. 8 and app. A/B linearization and transformations), then
 //!    [`trim`] (trim and numerical linearization);
-//! 7. analyses: [`modes`], [`transfer`], [`quality`], [`orbital`];
+//! 7. analyses: [`modes`], [`transfer`], [`quality`], [`orbital`], [`allocation`] (control
+//!    allocation and the attainable moment set, Durham §13.3);
 //! 8. [`flight_condition`]: a file and a flight condition to the linear models the
 //!    analyses read — what the command line calls;
 //! 9. presentation: [`report`] (every table, CSV and JSON) and [`plot`] (SVG).
@@ -25,7 +26,7 @@
 //! The command-line front end (`src/cli`, in the binary) maps arguments to library calls
 //! and renders their results; the library never sees the command line (no argument-parser
 //! types, no flag names in messages) and never prints. New work lands in folders named after
-//! the field's concepts: `control/` (laws, loops and design), `allocation/`, `inversion/`,
+//! the field's concepts: `control/` (laws, loops and design), `inversion/`,
 //! `simulate/` (with `kinematics/` below it), `sweep/`.
 //!
 //! ```

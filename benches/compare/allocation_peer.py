@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Peer of benches/allocation.rs: scipy on the same problems (b_ij = sin(1.7 (i n + j) +
+0.3), limits +-0.5, demands (0.4, -0.3, 0.2) inside and (4, -3, 2) outside the attainable
+set): `lsq_linear` (bvls and trf) on the WLS objective [sqrt(gamma) B; I] u ~ [sqrt(gamma) d;
+0], `linprog` (HiGHS) for the attainability scale max c s.t. B u = c d, numpy `pinv @ d`
+(pinv precomputed, as phugoid's), and scipy ConvexHull of the 2^n vertices for the AMS of a
+3 x 12 B (2^20 vertices for 3 x 20 is out of reach). Timed with timeit, best of 7 repeats.
+Run from the repository root: /work/venv/bin/python benches/compare/allocation_peer.py
+"""
+import itertools
+import json
+import timeit
+
+import numpy as np
+from scipy.optimize import linprog, lsq_linear
+from scipy.spatial import ConvexHull
+
+
+def problem(n):
+    return np.array([[np.sin(1.7 * (i * n + j) + 0.3) for j in range(n)] for i in range(3)])
+
+
+def best(f, number):
+    return min(timeit.repeat(f, number=number, repeat=7)) / number
+
+
+B = problem(10)
+lo, hi = -0.5 * np.ones(10), 0.5 * np.ones(10)
+P = np.linalg.pinv(B)
+gamma = 1e6
+A = np.vstack([np.sqrt(gamma) * B, np.eye(10)])
+out = {}
+for which, d in enumerate([np.array([0.4, -0.3, 0.2]), np.array([4.0, -3.0, 2.0])]):
+    b = np.concatenate([np.sqrt(gamma) * d, np.zeros(10)])
+    out[f"numpy_pinv_matvec[{which}]"] = best(lambda: P @ d, 20000)
+    out[f"lsq_linear_bvls[{which}]"] = best(lambda: lsq_linear(A, b, bounds=(lo, hi), method="bvls"), 200)
+    out[f"lsq_linear_trf[{which}]"] = best(lambda: lsq_linear(A, b, bounds=(lo, hi)), 50)
+    c = np.zeros(11)
+    c[-1] = -1
+    aeq = np.hstack([B, -d[:, None]])
+    out[f"linprog_scale[{which}]"] = best(
+        lambda: linprog(c, A_eq=aeq, b_eq=np.zeros(3), bounds=list(zip(lo, hi)) + [(0, None)]), 50)
+B12 = problem(12)
+
+
+def hull():
+    pts = np.array([B12 @ np.where(bits, 0.5, -0.5) for bits in itertools.product([False, True], repeat=12)])
+    return ConvexHull(pts).volume
+
+
+out["convexhull_ams_3x12"] = best(hull, 3)
+print(json.dumps({k: f"{v * 1e6:.2f} us" for k, v in out.items()}, indent=1))
