@@ -796,3 +796,36 @@ impl Allocator {
         Ok((inside, c_lo, c_hi))
     }
 }
+
+/// B of a derivative aircraft's moment control derivatives (stability axes, per rad): rows
+/// C_ℓ, C_m, C_n; one column per surface control (pitch δ_m: C_m_δm; roll δ_ℓ: C_ℓ_δℓ, C_n_δℓ;
+/// yaw δ_n: C_ℓ_δn, C_n_δn), named as in the file's `[controls]`; and its limits (rad) where
+/// the file gives them (`None` where it does not).
+pub fn from_derivatives(
+    ac: &crate::aircraft::DerivativeAircraft,
+) -> (Effectiveness, Vec<Option<(f64, f64)>>) {
+    use crate::effector::ControlRole;
+    let d = &ac.derivatives;
+    let mut columns = Vec::new();
+    let mut names = Vec::new();
+    let mut limits = Vec::new();
+    for (role, col) in [
+        (ControlRole::Pitch, [0.0, d.cm_dm, 0.0]),
+        (ControlRole::Roll, [d.c_roll_dl, 0.0, d.cn_dl]),
+        (ControlRole::Yaw, [d.c_roll_dn, 0.0, d.cn_dn]),
+    ] {
+        let c = ac.control(role);
+        columns.push(col);
+        names.push(c.name.clone());
+        limits.push(c.min.zip(c.max));
+    }
+    (
+        Effectiveness {
+            rows: 3,
+            columns,
+            moments: vec!["Cl".into(), "Cm".into(), "Cn".into()],
+            surfaces: names,
+        },
+        limits,
+    )
+}

@@ -25,6 +25,10 @@ use phugoid::units::{Dimension, Quantity, UnitSystem};
 pub struct AllocateArgs {
     /// Problem file (TOML) with an [allocation] table (docs/output.md); flags override it.
     pub file: Option<PathBuf>,
+    /// Build B from a derivative aircraft file's moment control derivatives (rows Cl, Cm,
+    /// Cn; columns its pitch, roll and yaw controls, per rad) and take the limits it gives.
+    #[arg(long, value_name = "AIRCRAFT.toml", conflicts_with = "matrix")]
+    pub aircraft: Option<PathBuf>,
     /// The effectiveness matrix B, one bracketed row per moment: "[[b11,b12,...],[b21,...]]"
     /// (moments per unit of surface position, see --position-unit).
     #[arg(long, allow_hyphen_values = true)]
@@ -145,17 +149,20 @@ fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
             .ok_or_else(|| Failure::input(format!("position_unit `{t}`: one of rad, deg, none")))?,
         (None, None) => PositionUnit::Rad,
     };
-    let rows = match (&args.matrix, file.b) {
-        (Some(t), _) => allocation::parse_matrix(t).map_err(lib)?,
-        (None, Some(b)) => b,
-        (None, None) => {
+    let (mut b, file_limits) = match (&args.aircraft, &args.matrix, file.b) {
+        (Some(path), _, _) => from_aircraft(path, unit)?,
+        (None, Some(t), _) => (
+            Effectiveness::from_rows(&allocation::parse_matrix(t).map_err(lib)?).map_err(lib)?,
+            None,
+        ),
+        (None, None, Some(b)) => (Effectiveness::from_rows(&b).map_err(lib)?, None),
+        (None, None, None) => {
             return Err(Failure::input(
-                "no effectiveness matrix: give --matrix \"[[...],[...]]\" or a file with \
-                 [allocation] B = [[...]]",
+                "no effectiveness matrix: give --matrix \"[[...],[...]]\", --aircraft FILE or a \
+                 file with [allocation] B = [[...]]",
             ));
         }
     };
-    let mut b = Effectiveness::from_rows(&rows).map_err(lib)?;
     if let Some(s) = args.surfaces.as_deref().map(names).or(file.surfaces) {
         b = b.with_surfaces(s).map_err(lib)?;
     }
@@ -169,6 +176,7 @@ fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
     ) {
         (Some(t), _, _) => allocation::parse_limits(t, &b, unit).map_err(lib)?,
         (None, Some(lo), Some(hi)) => (lo, hi),
+        _ if file_limits.is_some() => file_limits.unwrap_or_default(),
         _ => {
             return Err(Failure::input(
                 "no position limits: give --limits MIN..MAX (or min/max in the file)",
@@ -199,6 +207,36 @@ fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
     params.wls.gamma = args.gamma;
     let _ = n;
     Ok((Allocator::new(problem, params).map_err(lib)?, unit))
+}
+
+/// B and limits from a derivative aircraft file, in `unit` (B per rad or per deg).
+fn from_aircraft(
+    path: &std::path::Path,
+    unit: PositionUnit,
+) -> Result<(Effectiveness, Option<(Vec<f64>, Vec<f64>)>), Failure> {
+    let aircraft = super::load_aircraft(path, &[])?;
+    let phugoid::aircraft::Model::Derivatives(ac) = &aircraft.model else {
+        return Err(Failure::input(format!(
+            "{}: --aircraft needs a derivative model ([derivatives] with control derivatives)",
+            path.display()
+        )));
+    };
+    let (mut b, limits) = allocation::from_derivatives(ac);
+    let per_rad = unit.per_rad().unwrap_or(1.0);
+    for c in &mut b.columns {
+        for x in c.iter_mut() {
+            *x /= per_rad;
+        }
+    }
+    let all: Option<Vec<(f64, f64)>> = limits.into_iter().collect();
+    Ok((
+        b,
+        all.map(|l| {
+            l.into_iter()
+                .map(|(a, z)| (a * per_rad, z * per_rad))
+                .unzip()
+        }),
+    ))
 }
 
 fn weights(text: &str, b: &Effectiveness) -> Result<Vec<f64>, Failure> {

@@ -182,6 +182,8 @@ enum Command {
             one output row per demand row and method, streamed; bad rows report in `status`\n  \
         phugoid allocate --matrix \"[[0.8,-0.8,0.1],[0,0,-0.5]]\" --moments l,n --surfaces left,right,rudder --position-unit deg --limits \"-20..20deg\" --moment \"l=12, n=-3\"\n      \
             two moments from B per degree, limits in degrees\n  \
+        phugoid allocate --aircraft aircraft/a4-skyhawk.toml --limits \"-20deg..20deg\" --position-unit deg --moment \"Cl=0.005, Cm=-0.02, Cn=0.002\"\n      \
+            B from the A-4's control derivatives (rows Cl, Cm, Cn; elevator, aileron, rudder)\n  \
         phugoid allocate examples/allocation/durham-13-40.toml --rate-limits 2 --dt 0.1s --moment 0.3,0.2,0.1 --moment 0.6,0.4,0.2 --method wls\n      \
             frame-wise: each demand is a frame, surfaces move at most rate*dt from the last")]
     Allocate(allocate::AllocateArgs),

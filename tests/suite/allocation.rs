@@ -509,3 +509,38 @@ fn cli_ams_json() {
     assert!((v["ams"]["volume"].as_f64().unwrap() - 8.0).abs() < 1e-12);
     assert_eq!(v["ams"]["facets"].as_array().unwrap().len(), 6);
 }
+
+#[test]
+fn cli_builds_b_from_an_aircraft_file() {
+    // The A-4's pitch, roll and yaw controls: a square B of Cm_dm, (Cl_dl, Cn_dl), (Cl_dn,
+    // Cn_dn); the pseudo-inverse is the inverse, so δ_m = Cm / Cm_dm.
+    let a4 =
+        phugoid::aircraft::load(&crate::common::repo_path("aircraft/a4-skyhawk.toml")).unwrap();
+    let phugoid::aircraft::Model::Derivatives(ac) = &a4.model else {
+        panic!("derivative model")
+    };
+    let (code, out, err) = run(&[
+        "allocate",
+        "--aircraft",
+        "aircraft/a4-skyhawk.toml",
+        "--limits",
+        "-20deg..20deg",
+        "--position-unit",
+        "deg",
+        "--moment",
+        "Cl=0.005, Cm=-0.02, Cn=0.002",
+        "--method",
+        "pinv",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let row = &v["allocations"][0];
+    let de = row["elevator_deg"].as_f64().unwrap();
+    assert!(
+        (de - (-0.02 / ac.derivatives.cm_dm).to_degrees()).abs() < 1e-9,
+        "{row}"
+    );
+    assert!(row["error"].as_f64().unwrap() < 1e-12);
+}
