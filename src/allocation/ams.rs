@@ -268,7 +268,7 @@ pub fn pinv_reachable_volume(alloc: &Allocator) -> f64 {
 
 /// Area of the convex polygon with these vertices (any order, duplicates allowed) in the
 /// plane with unit normal `normal`.
-fn polygon_area(points: &mut Vec<[f64; 3]>, normal: &[f64; 3]) -> f64 {
+fn polygon_area(points: &mut [[f64; 3]], normal: &[f64; 3]) -> f64 {
     if points.len() < 3 {
         return 0.0;
     }

@@ -50,13 +50,12 @@ impl Planes {
                 pairs.push(pair);
             }
         };
-        for i in 0..n {
-            let bi = &columns[i];
+        for (i, bi) in columns.iter().enumerate() {
             if m == 2 {
                 push([-bi[1], bi[0], 0.0], [i, i], norm(bi));
             } else {
-                for j in i + 1..n {
-                    push(cross(bi, &columns[j]), [i, j], norm(bi) * norm(&columns[j]));
+                for (j, bj) in columns.iter().enumerate().skip(i + 1) {
+                    push(cross(bi, bj), [i, j], norm(bi) * norm(bj));
                 }
             }
         }

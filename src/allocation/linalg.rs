@@ -97,12 +97,12 @@ fn inverse_m(g: &Mat3, m: usize, det: f64) -> Mat3 {
         out[0][1] = -g[0][1] / det;
         out[1][0] = -g[1][0] / det;
     } else {
-        for r in 0..3 {
-            for c in 0..3 {
+        for (r, row) in out.iter_mut().enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
                 // Cofactor of (c, r), the adjugate's (r, c).
                 let (r1, r2) = ((c + 1) % 3, (c + 2) % 3);
                 let (c1, c2) = ((r + 1) % 3, (r + 2) % 3);
-                out[r][c] = (g[r1][c1] * g[r2][c2] - g[r1][c2] * g[r2][c1]) / det;
+                *x = (g[r1][c1] * g[r2][c2] - g[r1][c2] * g[r2][c1]) / det;
             }
         }
     }
@@ -147,9 +147,9 @@ mod tests {
     fn inverse_and_pseudo_inverse() {
         let g = [[4.0, 1.0, 0.0], [1.0, 3.0, 0.5], [0.0, 0.5, 2.0]];
         let inv = sym_pinv(&g, 3);
-        for r in 0..3 {
-            for c in 0..3 {
-                let s: f64 = (0..3).map(|k| g[r][k] * inv[k][c]).sum();
+        for (r, row) in g.iter().enumerate() {
+            for (c, _) in inv.iter().enumerate() {
+                let s: f64 = (0..3).map(|k| row[k] * inv[k][c]).sum();
                 assert!((s - if r == c { 1.0 } else { 0.0 }).abs() < 1e-14);
             }
         }

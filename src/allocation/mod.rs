@@ -420,14 +420,14 @@ impl Problem {
             });
         }
         for (j, &r) in rate.rate.iter().enumerate() {
-            if !(r > 0.0) || !r.is_finite() {
+            if r.is_nan() || r <= 0.0 || !r.is_finite() {
                 return Err(AllocationError::NotPositive {
                     what: format!("the rate limit of {}", self.b.surfaces[j]),
                     value: r,
                 });
             }
         }
-        if !(rate.dt > 0.0) || !rate.dt.is_finite() {
+        if rate.dt.is_nan() || rate.dt <= 0.0 || !rate.dt.is_finite() {
             return Err(AllocationError::NotPositive {
                 what: "the frame time step".into(),
                 value: rate.dt,
@@ -583,7 +583,7 @@ impl Allocator {
                 });
             }
             for (j, &x) in w.iter().enumerate() {
-                if !(x > 0.0) || !x.is_finite() {
+                if x.is_nan() || x <= 0.0 || !x.is_finite() {
                     return Err(AllocationError::NotPositive {
                         what: format!("the weight of {}", b.surfaces[j]),
                         value: x,

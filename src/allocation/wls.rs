@@ -46,7 +46,7 @@ impl Default for WlsParams {
 impl WlsParams {
     /// Check lengths and signs.
     pub fn check(&self, n: usize, m: usize) -> Result<(), AllocationError> {
-        if !(self.gamma > 0.0) || !self.gamma.is_finite() {
+        if self.gamma.is_nan() || self.gamma <= 0.0 || !self.gamma.is_finite() {
             return Err(AllocationError::NotPositive {
                 what: "gamma".into(),
                 value: self.gamma,

@@ -183,7 +183,6 @@ fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
             ));
         }
     };
-    let n = b.surfaces_len();
     let mut problem = Problem::new(b, min, max).map_err(lib)?;
     let rates = match (&args.rate_limits, file.rate) {
         (Some(t), _) => Some(allocation::parse_rates(t, &problem.b, unit).map_err(lib)?),
@@ -199,21 +198,25 @@ fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
         };
         problem = problem.with_rates(RateLimits { rate, dt }).map_err(lib)?;
     }
-    let mut params = Params::default();
-    params.weights = match (&args.weights, file.weights) {
-        (Some(t), _) => Some(weights(t, &problem.b)?),
-        (None, w) => w,
+    let mut params = Params {
+        weights: match (&args.weights, file.weights) {
+            (Some(t), _) => Some(weights(t, &problem.b)?),
+            (None, w) => w,
+        },
+        ..Default::default()
     };
     params.wls.gamma = args.gamma;
-    let _ = n;
     Ok((Allocator::new(problem, params).map_err(lib)?, unit))
 }
+
+/// Lower and upper limits.
+type Limits = (Vec<f64>, Vec<f64>);
 
 /// B and limits from a derivative aircraft file, in `unit` (B per rad or per deg).
 fn from_aircraft(
     path: &std::path::Path,
     unit: PositionUnit,
-) -> Result<(Effectiveness, Option<(Vec<f64>, Vec<f64>)>), Failure> {
+) -> Result<(Effectiveness, Option<Limits>), Failure> {
     let aircraft = super::load_aircraft(path, &[])?;
     let phugoid::aircraft::Model::Derivatives(ac) = &aircraft.model else {
         return Err(Failure::input(format!(

@@ -109,8 +109,12 @@ def main():
                 v = rng.normal(size=m)
                 v /= np.linalg.norm(v)
                 cv, _ = c_star(B, v, lo, hi)
-                demands.append(s * cv * v)
-                cs.append(1.0 / s)
+                if cv > 1e-9:
+                    demands.append(s * cv * v)
+                    cs.append(1.0 / s)
+                else:  # 0 on the boundary of Phi (one-sided limits), v pointing out
+                    demands.append(s * v)
+                    cs.append(0.0)
             mat = "[" + ",".join("[" + ",".join(repr(float(x)) for x in r) + "]" for r in B) + "]"
             limits = ",".join(f"{float(a)!r}..{float(b)!r}" for a, b in zip(lo, hi))
             dpath = os.path.join(tmp, "d.csv")
@@ -129,8 +133,8 @@ def main():
                 ach = {meth: np.array([float(by[meth][x]) for x in mom]) for meth in by}
                 verdicts += 1
                 agree += (by["direct"]["attainable"] == "true") == att
-                scale = float(by["direct"]["scale"])
-                worst["scale_rel"] = max(worst["scale_rel"], abs(scale - cs[i]) / cs[i])
+                scale = float(by["direct"]["scale"] or "inf")
+                worst["scale_rel"] = max(worst["scale_rel"], abs(scale - cs[i]) / max(cs[i], 1.0))
                 # Direct: d or c* d.
                 target = d if att else cs[i] * d
                 key = "direct_in" if att else "direct_out"
