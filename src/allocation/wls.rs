@@ -140,11 +140,57 @@ pub fn solve(
                 }
             }
         }
-        let mi = sym_pinv(&mat, m);
+        // With at most m free surfaces, M is nearly singular (cond ~ γ): solve the k × k
+        // normal equations (D + γ B_Fᵀ W_v² B_F) δ = γ B_Fᵀ W_v² r instead.
+        let mut free = [usize::MAX; 3];
+        let mut k = 0;
+        for j in 0..n {
+            if state[j] == 0 {
+                if k == m {
+                    k += 1;
+                    break;
+                }
+                free[k] = j;
+                k += 1;
+            }
+        }
         let mut y = [0.0; 3];
-        for a in 0..m {
-            for b in 0..m {
-                y[a] += mi[a][b] * r[b];
+        let mut small = [0.0; 3];
+        let direct_form = k <= m;
+        if direct_form {
+            let mut h = [[0.0; 3]; 3];
+            let mut rhs = [0.0; 3];
+            for a in 0..k {
+                let ca = &columns[free[a]];
+                h[a][a] += wu2(free[a]);
+                for i in 0..m {
+                    rhs[a] += p.gamma * wv2[i] * ca[i] * r[i];
+                }
+                for b in 0..k {
+                    let cb = &columns[free[b]];
+                    for i in 0..m {
+                        h[a][b] += p.gamma * wv2[i] * ca[i] * cb[i];
+                    }
+                }
+            }
+            match k {
+                0 => {}
+                1 => small[0] = rhs[0] / h[0][0],
+                _ => {
+                    let hi_ = sym_pinv(&h, k);
+                    for a in 0..k {
+                        for b in 0..k {
+                            small[a] += hi_[a][b] * rhs[b];
+                        }
+                    }
+                }
+            }
+        } else {
+            let mi = sym_pinv(&mat, m);
+            for a in 0..m {
+                for b in 0..m {
+                    y[a] += mi[a][b] * r[b];
+                }
             }
         }
         // The step of the free surfaces, and how far of it is admissible.
@@ -155,7 +201,12 @@ pub fn solve(
             if state[j] != 0 {
                 continue;
             }
-            let pj = ud(j) - u[j] + dot(&columns[j], &y) / wu2(j);
+            let pj = if direct_form {
+                let a = free.iter().position(|&f| f == j).unwrap_or(0);
+                ud(j) - u[j] + small[a]
+            } else {
+                ud(j) - u[j] + dot(&columns[j], &y) / wu2(j)
+            };
             step[j] = pj;
             let target = u[j] + pj;
             if target > hi[j] && pj > 0.0 {

@@ -147,6 +147,12 @@ def main():
                 ref = lsq_linear(A, b, bounds=(lo, hi), method="bvls", tol=1e-13).x
                 worst["wls_moment"] = max(worst["wls_moment"], np.abs(B @ ref - ach["wls"]).max())
                 worst["wls_u"] = max(worst["wls_u"], np.abs(ref - u["wls"]).max())
+                if os.environ.get("DEBUG_WLS") and np.abs(B @ ref - ach["wls"]).max() > 1e-8:
+                    J = lambda x: np.sum(x**2) + GAMMA * np.sum((B @ x - d) ** 2)
+                    print(json.dumps({"k": k, "B": B.tolist(), "lo": lo.tolist(), "hi": hi.tolist(),
+                                      "d": d.tolist(), "ours": u["wls"].tolist(), "ref": ref.tolist(),
+                                      "J_ours": J(u["wls"]), "J_ref": J(ref),
+                                      "iters": by["wls"]["iterations"]}), file=sys.stderr)
                 # pinv, clip, cgi against numpy.
                 up = np.linalg.pinv(B) @ d
                 worst["pinv"] = max(worst["pinv"], np.abs(up - u["pinv"]).max())
