@@ -1,7 +1,7 @@
 //! Control allocation (divan; issue #16): one demand on a 3 × 10 B by each method (the
 //! reusing entry point `allocate_into`, no attainability verdict: the method alone), and
 //! the attainable moment set of a 3 × 20 B (facets, vertices, volume). B is the formula
-//! b_ij = sin(1.7 (i n + j) + 0.3), limits ±0.5, shared with the peer script
+//! b_ij = sin(0.37 k² + 1.1 k + 0.3), k = i n + j, limits ±0.5, shared with the peer script
 //! (benches/compare/allocation_peer.py: scipy lsq_linear and linprog on the same problems).
 //! Results in docs/performance.md. Run with `cargo bench --bench allocation`.
 
@@ -18,7 +18,10 @@ fn problem(n: usize) -> Problem {
     let rows: Vec<Vec<f64>> = (0..3)
         .map(|i| {
             (0..n)
-                .map(|j| (1.7 * (i * n + j) as f64 + 0.3).sin())
+                .map(|j| {
+                    let k = (i * n + j) as f64;
+                    (0.37 * k * k + 1.1 * k + 0.3).sin()
+                })
                 .collect()
         })
         .collect();
@@ -81,4 +84,11 @@ fn ams_3x20(bencher: Bencher) {
 fn pinv_reachable_volume_3x20(bencher: Bencher) {
     let a = Allocator::new(problem(20), Params::default()).unwrap();
     bencher.bench(|| allocation::pinv_reachable_volume(black_box(&a)));
+}
+
+/// The peer's ConvexHull row works on 3 × 12 (2¹² vertices); the same size here.
+#[divan::bench]
+fn ams_3x12(bencher: Bencher) {
+    let p = problem(12);
+    bencher.bench(|| allocation::ams(black_box(&p)).volume);
 }

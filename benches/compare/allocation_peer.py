@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Peer of benches/allocation.rs: scipy on the same problems (b_ij = sin(1.7 (i n + j) +
+"""Peer of benches/allocation.rs: scipy on the same problems (b_ij = sin(0.37 k^2 + 1.1 k +
 0.3), limits +-0.5, demands (0.4, -0.3, 0.2) inside and (4, -3, 2) outside the attainable
 set): `lsq_linear` (bvls and trf) on the WLS objective [sqrt(gamma) B; I] u ~ [sqrt(gamma) d;
 0], `linprog` (HiGHS) for the attainability scale max c s.t. B u = c d, numpy `pinv @ d`
@@ -17,7 +17,7 @@ from scipy.spatial import ConvexHull
 
 
 def problem(n):
-    return np.array([[np.sin(1.7 * (i * n + j) + 0.3) for j in range(n)] for i in range(3)])
+    return np.array([[np.sin(0.37 * (i * n + j) ** 2 + 1.1 * (i * n + j) + 0.3) for j in range(n)] for i in range(3)])
 
 
 def best(f, number):

@@ -330,6 +330,45 @@ impl<'a> Runner<'a> {
     }
 
     /// The rows of one demand (or of a bad input row).
+    /// Allocate one demand (or a bad input row) with every method, handing each result to
+    /// `f`; returns whether the row was bad.
+    fn each(
+        &mut self,
+        demand: &Result<Vec<f64>, AllocationError>,
+        mut f: impl FnMut(Method, Result<(&[f64], &Allocation), &AllocationError>),
+    ) -> bool {
+        let mut bad = false;
+        for (k, &method) in self.methods.iter().enumerate() {
+            let previous = self.framewise.then_some(self.previous[k].as_slice());
+            let r = demand.as_ref().map_err(Clone::clone).and_then(|d| {
+                self.alloc.allocate_into(
+                    method,
+                    d,
+                    previous,
+                    Verdict::Compute,
+                    &mut self.out,
+                    &mut self.ws,
+                )
+            });
+            match (r, demand) {
+                (Ok(()), Ok(d)) => {
+                    f(method, Ok((d, &self.out)));
+                    self.previous[k].copy_from_slice(&self.out.u);
+                }
+                (Err(e), _) => {
+                    bad = true;
+                    f(method, Err(&e));
+                }
+                (Ok(()), Err(e)) => {
+                    bad = true;
+                    f(method, Err(e));
+                }
+            }
+        }
+        bad
+    }
+
+    /// The rows of one demand (or of a bad input row).
     fn rows(
         &mut self,
         index: usize,
@@ -338,34 +377,65 @@ impl<'a> Runner<'a> {
         let p = self.alloc.problem();
         let (m, n) = (p.b.rows, p.b.surfaces_len());
         let mut rows = Vec::with_capacity(self.methods.len());
-        let mut bad = false;
-        for (k, &method) in self.methods.iter().enumerate() {
-            let previous = self.framewise.then_some(self.previous[k].as_slice());
-            let r = demand.as_ref().map_err(Clone::clone).and_then(|d| {
-                self.alloc
-                    .allocate_into(
-                        method,
-                        d,
-                        previous,
-                        Verdict::Compute,
-                        &mut self.out,
-                        &mut self.ws,
-                    )
-                    .map(|()| d.clone())
-            });
-            match r {
-                Ok(d) => {
-                    rows.push(row(index, method, &d, Ok(&self.out), m, n));
-                    self.previous[k].copy_from_slice(&self.out.u);
-                }
-                Err(e) => {
-                    bad = true;
-                    rows.push(row(index, method, &[], Err(&e), m, n));
-                }
-            }
-        }
+        let bad = self.each(&demand, |method, r| match r {
+            Ok((d, a)) => rows.push(row(index, method, d, Ok(a), m, n)),
+            Err(e) => rows.push(row(index, method, &[], Err(e), m, n)),
+        });
         (rows, bad)
     }
+}
+
+/// One CSV line appended to `line` without intermediate allocations (the streamed path).
+fn csv_line_into(
+    line: &mut String,
+    index: usize,
+    method: Method,
+    r: Result<(&[f64], &Allocation), &AllocationError>,
+    m: usize,
+    n: usize,
+) {
+    use std::fmt::Write;
+    let num = |line: &mut String, x: f64| {
+        line.push(',');
+        if x == 0.0 {
+            line.push('0');
+        } else {
+            let _ = write!(line, "{x}");
+        }
+    };
+    let _ = write!(line, "{index},{}", method.name());
+    match r {
+        Ok((d, a)) => {
+            line.push_str(",ok");
+            for &x in d.iter().chain(&a.achieved) {
+                num(line, x);
+            }
+            num(line, a.error);
+            let _ = write!(line, ",{},{}", a.reached, a.admissible);
+            match a.attainable {
+                Some(v) => {
+                    let _ = write!(line, ",{v}");
+                }
+                None => line.push(','),
+            }
+            match a.scale {
+                Some(c) => num(line, c),
+                None => line.push(','),
+            }
+            let _ = write!(line, ",{},{}", a.saturated, a.iterations);
+            for &x in &a.u {
+                num(line, x);
+            }
+        }
+        Err(e) => {
+            let text = e.to_string().replace('"', "\"\"");
+            let _ = write!(line, ",\"{text}\"");
+            for _ in 0..2 * m + 7 + n {
+                line.push(',');
+            }
+        }
+    }
+    line.push('\n');
 }
 
 pub fn run(
@@ -620,6 +690,8 @@ fn stream(
         Format::Json => out.write("[\n")?,
     }
     let mut runner = Runner::new(alloc, &args.method.0);
+    let n = alloc.problem().b.surfaces_len();
+    let mut line_buf = String::with_capacity(512);
     let mut order: Option<Vec<usize>> = None; // input column of each moment
     let (mut index, mut bad_rows, mut first_json) = (0usize, 0usize, true);
     for (line_no, line) in reader.lines().enumerate() {
@@ -646,6 +718,19 @@ fn stream(
         }
         index += 1;
         let demand = parse_row(&fields, order.as_deref(), m, &moments, index);
+        if args.format == Format::Csv {
+            let mut written = Ok(());
+            let bad = runner.each(&demand, |method, r| {
+                line_buf.clear();
+                csv_line_into(&mut line_buf, index, method, r, m, n);
+                if written.is_ok() {
+                    written = out.write(&line_buf);
+                }
+            });
+            written?;
+            bad_rows += bad as usize;
+            continue;
+        }
         let (rows, bad) = runner.rows(index, demand);
         bad_rows += bad as usize;
         for r in rows {
