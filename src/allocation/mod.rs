@@ -441,8 +441,8 @@ impl Problem {
 /// Tuning of the methods; `Default` is the unweighted problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Params {
-    /// Diagonal control weights W (eq. 13.45) for the pseudo-inverse family, and W_u for
-    /// WLS; `None`: all 1.
+    /// Diagonal control weights W of uᵀWu (eq. 13.45) for the pseudo-inverse family; WLS
+    /// uses W_u = W^½, the same norm; `None`: all 1.
     pub weights: Option<Vec<f64>>,
     /// The weighted-least-squares parameters.
     pub wls: WlsParams,

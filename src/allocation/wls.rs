@@ -19,7 +19,8 @@
 use super::linalg::{dot, sym_pinv};
 use super::{AllocationError, Params, Termination, Workspace};
 
-/// Parameters of [`super::Method::Wls`]; the control weights W_u are [`Params::weights`].
+/// Parameters of [`super::Method::Wls`]; the control weights are [`Params::weights`] = W of
+/// uᵀWu (eq. 13.45), so W_u = W^½ and the pseudo-inverse and WLS minimize the same norm.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WlsParams {
     /// γ, the weight of the moment error against the control size (default 1e6).
@@ -96,7 +97,7 @@ pub fn solve(
 ) -> (usize, Termination) {
     let n = columns.len();
     let p = &params.wls;
-    let wu2 = |j: usize| params.weights.as_ref().map_or(1.0, |w| w[j] * w[j]);
+    let wu2 = |j: usize| params.weights.as_ref().map_or(1.0, |w| w[j]);
     let ud = |j: usize| p.preferred.as_ref().map_or(0.0, |v| v[j]);
     let mut wv2 = [1.0; 3];
     if let Some(w) = &p.moment_weights {

@@ -65,8 +65,8 @@ pub struct AllocateArgs {
     /// Method: pinv, clip, cgi, direct, wls, or all.
     #[arg(long, default_value = "all", value_parser = method_list)]
     pub method: MethodList,
-    /// Diagonal control weights W (weighted pseudo-inverse eq. 13.45; W_u of wls): one
-    /// value, a list, or NAME=W.
+    /// Diagonal control weights W of u'Wu (weighted pseudo-inverse eq. 13.45; wls uses
+    /// W_u = W^1/2, the same norm): one value, a list, or NAME=W.
     #[arg(long)]
     pub weights: Option<String>,
     /// WLS: weight gamma of the moment error against the control size.

@@ -544,3 +544,58 @@ fn cli_builds_b_from_an_aircraft_file() {
     );
     assert!(row["error"].as_f64().unwrap() < 1e-12);
 }
+
+#[test]
+fn weighted_pseudo_inverse_spares_the_heavy_surface() {
+    // Eq. 13.45 by hand: two equal roll surfaces with weights 1 and 3 share a roll demand
+    // in the ratio 3 : 1 (u = W⁻¹Bᵀ(BW⁻¹Bᵀ)⁻¹ d); the rudder takes the yaw.
+    let b = Effectiveness::from_rows(&[vec![1.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]]).unwrap();
+    let p = Problem::new(b, vec![-1.0; 3], vec![1.0; 3]).unwrap();
+    let params = Params {
+        weights: Some(vec![1.0, 3.0, 1.0]),
+        ..Default::default()
+    };
+    let a = Allocator::new(p, params).unwrap();
+    let r = a.allocate(Method::Pinv, &[1.0, 0.5], None).unwrap();
+    assert!((r.u[0] - 0.75).abs() < 1e-15 && (r.u[1] - 0.25).abs() < 1e-15);
+    assert!((r.u[2] - 0.5).abs() < 1e-15);
+    // WLS with the same W_u: the same split, to O(1/γ).
+    let r = a.allocate(Method::Wls, &[1.0, 0.5], None).unwrap();
+    assert!(
+        (r.u[0] - 0.75).abs() < 1e-5 && (r.u[1] - 0.25).abs() < 1e-5,
+        "{:?}",
+        r.u
+    );
+    // Two moments, three surfaces: 2n = 6 edges, but columns 1 and 2 are parallel, so the
+    // edges of both lie on the same two lines; the area is Σ|det| w w = 8.
+    let phi = allocation::ams(a.problem());
+    assert_eq!(phi.facets.len(), 6);
+    assert!((phi.volume - 8.0).abs() < 1e-12);
+}
+
+#[test]
+fn coplanar_columns_make_a_degenerate_facet() {
+    // Columns e1, e2, e1 + e2 lie in the l-m plane: the facets of normal ±n are hexagons
+    // with three free surfaces. Direct allocation still meets demands on them exactly, and
+    // the pyramid sum still equals the zonotope volume.
+    let b = Effectiveness::from_rows(&[
+        vec![1.0, 0.0, 1.0, 0.0],
+        vec![0.0, 1.0, 1.0, 0.0],
+        vec![0.0, 0.0, 0.0, 1.0],
+    ])
+    .unwrap();
+    let p = Problem::new(b, vec![-1.0; 4], vec![1.0; 4]).unwrap();
+    let a = Allocator::new(p, Params::default()).unwrap();
+    let phi = allocation::ams(a.problem());
+    assert!(phi.facets.iter().any(|f| f.degenerate));
+    assert!((phi.volume - phi.volume_check).abs() < 1e-12 * phi.volume);
+    for d in [[0.5, 0.5, 1.0], [1.5, -0.5, 0.5], [0.25, 0.25, 2.0]] {
+        let r = a.allocate(Method::Direct, &d, None).unwrap();
+        assert_eq!(r.attainable, Some(d[2] <= 1.0));
+        if d[2] <= 1.0 {
+            assert!(r.reached && r.admissible, "{d:?}: {r:?}");
+        } else {
+            assert!((r.scale.unwrap() - 0.5).abs() < 1e-12 && (r.achieved[2] - 1.0).abs() < 1e-12);
+        }
+    }
+}
