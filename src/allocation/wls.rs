@@ -145,15 +145,13 @@ pub fn solve(
         // normal equations (D + γ B_Fᵀ W_v² B_F) δ = γ B_Fᵀ W_v² r instead.
         let mut free = [usize::MAX; 3];
         let mut k = 0;
-        for j in 0..n {
-            if state[j] == 0 {
-                if k == m {
-                    k += 1;
-                    break;
-                }
-                free[k] = j;
+        for (j, _) in state.iter().enumerate().filter(|(_, s)| **s == 0) {
+            if k == m {
                 k += 1;
+                break;
             }
+            free[k] = j;
+            k += 1;
         }
         let mut y = [0.0; 3];
         let mut small = [0.0; 3];

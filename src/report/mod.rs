@@ -318,6 +318,7 @@ impl<'a> StateSpaceJson<'a> {
         }
     }
 }
+pub mod allocation;
 pub mod modes;
 pub mod orbital;
 pub mod quality;

@@ -599,3 +599,30 @@ fn coplanar_columns_make_a_degenerate_facet() {
         }
     }
 }
+
+#[test]
+fn extreme_moments_by_inspection_and_eq_13_42() {
+    // §13.3.5: the largest rolling moment of eq. 13.40 is at u = sign(row 1) =
+    // [1 1 −1 1 1]: the vertex of Φ with the largest l.
+    let a = durham(b_printed());
+    let phi = allocation::ams(a.problem());
+    let top = phi
+        .vertices
+        .iter()
+        .fold(f64::NEG_INFINITY, |m, v| m.max(v[0]));
+    let by_inspection = a.problem().b.times(&[1.0, 1.0, -1.0, 1.0, 1.0]);
+    assert!((top - by_inspection[0]).abs() < 1e-12);
+    // Eq. 13.42: with b11 = b12 = 0 the maximum rolling moment is a whole facet, u1 and u2
+    // free, the others at the limits the signs of row 1 give (−, +, +).
+    let mut rows = b_printed();
+    rows[0][0] = 0.0;
+    rows[0][1] = 0.0;
+    let phi = allocation::ams(durham(rows).problem());
+    let f = phi
+        .facets
+        .iter()
+        .find(|f| f.free == [0, 1] && f.normal[0] > 0.0)
+        .unwrap();
+    assert!((f.normal[0] - 1.0).abs() < 1e-12, "{:?}", f.normal);
+    assert_eq!(f.limits, vec![0, 0, -1, 1, 1]);
+}
