@@ -476,6 +476,9 @@ fn stream(
             order = Some(idx);
             continue;
         }
+        if out.is_closed() {
+            break; // `| head`: the reader has gone, stop reading
+        }
         index += 1;
         let demand = parse_row(&fields, order.as_deref(), m, &moments, index);
         if args.format == Format::Csv {

@@ -222,6 +222,11 @@ impl Stream {
         }
     }
 
+    /// Whether the reader closed the pipe (nothing more will be written).
+    pub fn is_closed(&self) -> bool {
+        self.closed
+    }
+
     /// Flush, and for a file rename it into place.
     pub fn finish(mut self) -> Result<(), Failure> {
         match &mut self.sink {
