@@ -554,10 +554,10 @@ impl std::fmt::Display for Law {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn ctx() -> OutputContext {
+    pub(crate) fn ctx() -> OutputContext {
         OutputContext {
             airspeed: None,
             g: 9.80665,

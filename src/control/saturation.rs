@@ -230,18 +230,9 @@ pub fn saturating_response(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::tests::ctx;
     use crate::control::{Law, close_loop};
-    use crate::transfer::{OutputContext, output};
-
-    fn ctx() -> OutputContext {
-        OutputContext {
-            airspeed: None,
-            g: 9.80665,
-            gamma_ref_rad: 0.0,
-            pilot_x: None,
-            speed_unit: "m/s".into(),
-        }
-    }
+    use crate::transfer::output;
 
     /// ẋ = u through an actuator 1/(0.1 s + 1) with a unit reference step.
     fn integrator_loop(limits: ActuatorLimits) -> (StateSpace, Vec<(usize, ActuatorLimits)>) {

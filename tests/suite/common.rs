@@ -89,8 +89,21 @@ pub fn flying_qualities(
 /// The transfer function y/u of ẋ = A x + b u, y = c x (A row-major, one input `u`, states
 /// `x1 … xn`), by the default method.
 pub fn siso_tf(a: &[f64], b: &[f64], c: &[f64]) -> phugoid::transfer::TransferFunction {
+    let (ss, out) = siso(a, b, c);
+    phugoid::transfer::transfer_functions(&ss, &[0], &[out], &Default::default())
+        .unwrap()
+        .functions
+        .remove(0)
+}
+
+/// The model ẋ = A x + b u (A row-major, states `x1 … xn`, input `u`) and its output
+/// y = c x.
+pub fn siso(
+    a: &[f64],
+    b: &[f64],
+    c: &[f64],
+) -> (phugoid::state_space::StateSpace, phugoid::transfer::Output) {
     use phugoid::state_space::{Signal, StateSpace};
-    use phugoid::transfer;
     let n = b.len();
     let ss = StateSpace {
         name: "sys".into(),
@@ -103,14 +116,36 @@ pub fn siso_tf(a: &[f64], b: &[f64], c: &[f64]) -> phugoid::transfer::TransferFu
         time_unit: "s".into(),
         outputs: Vec::new(),
     };
-    let out = transfer::Output {
+    let out = phugoid::transfer::Output {
         signal: Signal::new("y", "1"),
         c: c.to_vec(),
         d: vec![0.0],
         definition: "y".into(),
     };
-    transfer::transfer_functions(&ss, &[0], &[out], &transfer::Options::default())
-        .unwrap()
-        .functions
-        .remove(0)
+    (ss, out)
+}
+
+/// The output context of Durham's imperial examples with no airspeed (g = 32.174 ft/s²).
+pub fn imperial_ctx() -> phugoid::transfer::OutputContext {
+    phugoid::transfer::OutputContext {
+        airspeed: None,
+        g: 32.174,
+        gamma_ref_rad: 0.0,
+        pilot_x: None,
+        speed_unit: "ft/s".into(),
+    }
+}
+
+/// Eq. 12.32: the A-4 short-period approximation, states (α, q), input δe.
+pub fn a4_short_period() -> phugoid::state_space::StateSpace {
+    use phugoid::state_space::{Signal, StateSpace};
+    StateSpace {
+        name: "short period".into(),
+        states: vec![Signal::new("alpha", "rad"), Signal::new("q", "rad/s")],
+        inputs: vec![Signal::new("elevator", "rad")],
+        a: nalgebra::DMatrix::from_row_slice(2, 2, &[-0.877, 0.9978, -9.464, -1.46]),
+        b: nalgebra::DMatrix::from_row_slice(2, 1, &[0.0, -12.85]),
+        time_unit: "s".into(),
+        outputs: Vec::new(),
+    }
 }

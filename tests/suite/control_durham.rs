@@ -1,35 +1,19 @@
 //! The augmented aircraft of Durham §12.2, in his convention u = K y + r (positive
 //! feedback, Figure 12.3), each sign checked against the printed roots.
 
-use nalgebra::DMatrix;
 use phugoid::control::{self, Feedback, Law, parse_feedback};
 use phugoid::modes;
-use phugoid::state_space::{Signal, StateSpace};
+use phugoid::state_space::StateSpace;
 use phugoid::transfer::{self, Options, OutputContext};
 
 use crate::common::{repo_path, run};
 
 fn ctx() -> OutputContext {
-    OutputContext {
-        airspeed: None,
-        g: 32.174,
-        gamma_ref_rad: 0.0,
-        pilot_x: None,
-        speed_unit: "ft/s".into(),
-    }
+    crate::common::imperial_ctx()
 }
 
-/// Eq. 12.32: the A-4 short-period approximation, states (α, q), input δe.
 fn short_period() -> StateSpace {
-    StateSpace {
-        name: "short period".into(),
-        states: vec![Signal::new("alpha", "rad"), Signal::new("q", "rad/s")],
-        inputs: vec![Signal::new("elevator", "rad")],
-        a: DMatrix::from_row_slice(2, 2, &[-0.877, 0.9978, -9.464, -1.46]),
-        b: DMatrix::from_row_slice(2, 1, &[0.0, -12.85]),
-        time_unit: "s".into(),
-        outputs: Vec::new(),
-    }
+    crate::common::a4_short_period()
 }
 
 fn law(text: &str) -> Law {

@@ -3,32 +3,13 @@
 //! frequency response (N) satisfy Z = N + P on loops with several crossovers, unstable
 //! open loops and integrators.
 
-use nalgebra::DMatrix;
-use phugoid::state_space::{Signal, StateSpace};
-use phugoid::transfer::{self, Output, nyquist};
+use phugoid::transfer::{self, nyquist};
 
 use crate::common::run;
 
 /// (Z, P, N, stable) of L = k c(sI − A)⁻¹b.
 fn loop_of(a: &[f64], b: &[f64], c: &[f64], k: f64) -> (usize, usize, Option<i64>, bool) {
-    let n = b.len();
-    let ss = StateSpace {
-        name: "sys".into(),
-        states: (0..n)
-            .map(|i| Signal::new(&format!("x{}", i + 1), "1"))
-            .collect(),
-        inputs: vec![Signal::new("u", "1")],
-        a: DMatrix::from_row_slice(n, n, a),
-        b: DMatrix::from_row_slice(n, 1, b),
-        time_unit: "s".into(),
-        outputs: Vec::new(),
-    };
-    let out = Output {
-        signal: Signal::new("y", "1"),
-        c: c.to_vec(),
-        d: vec![0.0],
-        definition: "y".into(),
-    };
+    let (ss, out) = crate::common::siso(a, b, c);
     let set =
         transfer::transfer_functions(&ss, &[0], std::slice::from_ref(&out), &Default::default())
             .unwrap();

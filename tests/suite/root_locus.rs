@@ -9,26 +9,11 @@ use phugoid::transfer::OutputContext;
 use crate::common::{assert_printed, repo_path, run};
 
 fn ctx() -> OutputContext {
-    OutputContext {
-        airspeed: None,
-        g: 32.174,
-        gamma_ref_rad: 0.0,
-        pilot_x: None,
-        speed_unit: "ft/s".into(),
-    }
+    crate::common::imperial_ctx()
 }
 
-/// Eq. 12.32: the A-4 short-period approximation, states (α, q), input δe.
 fn short_period() -> StateSpace {
-    StateSpace {
-        name: "short period".into(),
-        states: vec![Signal::new("alpha", "rad"), Signal::new("q", "rad/s")],
-        inputs: vec![Signal::new("elevator", "rad")],
-        a: DMatrix::from_row_slice(2, 2, &[-0.877, 0.9978, -9.464, -1.46]),
-        b: DMatrix::from_row_slice(2, 1, &[0.0, -12.85]),
-        time_unit: "s".into(),
-        outputs: Vec::new(),
-    }
+    crate::common::a4_short_period()
 }
 
 #[test]
