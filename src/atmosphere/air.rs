@@ -44,8 +44,8 @@ pub enum AirError {
     Standard(#[from] super::AtmosphereError),
     /// The altitude is outside the Stevens & Lewis formula's range.
     #[error(
-        "altitude {altitude_m} m is outside the Stevens & Lewis atmosphere (density formula \
-         defined below 142,248 ft)"
+        "altitude {altitude_m} m is outside the Stevens & Lewis atmosphere (its density formula \
+         is used from -5 km, the floor of USSA 1976, to 142,248 ft)"
     )]
     StevensLewisRange {
         /// Geometric altitude asked for (m).
@@ -84,7 +84,7 @@ impl AirModel {
             AirModel::StevensLewis => {
                 let h_ft = altitude_m / FOOT;
                 let tfac = 1.0 - 0.703e-5 * h_ft;
-                if !h_ft.is_finite() || tfac <= 0.0 {
+                if !h_ft.is_finite() || tfac <= 0.0 || altitude_m < -5000.0 {
                     return Err(AirError::StevensLewisRange { altitude_m });
                 }
                 let t_r = if h_ft >= 35_000.0 {

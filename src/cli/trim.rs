@@ -337,8 +337,18 @@ pub fn run(args: &TrimArgs) -> Result<String, Failure> {
         Ok(out)
     } else {
         // Data for the conditions that trimmed go to the output; the failure, with its
-        // residuals, to stderr, and the exit code is 1.
-        Err(Failure::analysis(if failures.len() == 1 {
+        // residuals, to stderr; the exit code is 2 when every failure is the request's
+        // (contradictory or over-constrained flags), 1 otherwise.
+        let all_input = results
+            .iter()
+            .filter_map(|r| r.as_ref().err())
+            .all(|e| phugoid::error::Classify::kind(e) == phugoid::error::ErrorKind::Input);
+        let fail = if all_input {
+            Failure::input
+        } else {
+            Failure::analysis
+        };
+        Err(fail(if failures.len() == 1 {
             failures[0].clone()
         } else {
             format!(

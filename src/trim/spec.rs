@@ -20,7 +20,8 @@ impl TrimSpec {
         let air = model
             .atmosphere
             .air(self.altitude_m)
-            .map_err(DynamicsError::from)?;
+            // The altitude is the request's: an input error, not a failed analysis.
+            .map_err(|e| TrimError::Spec(format!("atmosphere: {e}")))?;
         let vt = match (self.airspeed_m_s, self.mach) {
             (Some(v), None) => v,
             (None, Some(m)) => m * air.speed_of_sound_m_s,

@@ -126,7 +126,8 @@ fn free_and_fixed_variables_and_counts() {
     assert_eq!(code, 0, "{err}");
     let phi: f64 = csv_column(&csv, "phi_deg")[0].parse().unwrap();
     assert!((phi - 8.7886).abs() < 1e-3, "{phi}");
-    // Fixing θ without freeing γ leaves too few free variables.
+    // Fixing θ without freeing γ leaves too few free variables: the request's mistake,
+    // exit 2.
     let (code, _, err) = run(&[
         "trim",
         "aircraft/twin-engine.toml",
@@ -135,7 +136,7 @@ fn free_and_fixed_variables_and_counts() {
         "--fix",
         "theta=0",
     ]);
-    assert_eq!(code, 1);
+    assert_eq!(code, 2);
     assert!(err.contains("too few free variables"), "{err}");
     let (code, _, err) = run(&["trim", "aircraft/f16.toml", "--speed", "502parsecs"]);
     assert_eq!(code, 2);
