@@ -26,6 +26,7 @@ mod file;
 mod filter;
 pub mod locus;
 mod parse;
+pub mod place;
 pub mod saturation;
 
 pub use file::{NamedLaw, laws_in_file, parse_laws};
