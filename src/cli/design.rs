@@ -34,7 +34,12 @@ pub struct DesignArgs {
     place: bool,
     /// The closed-loop poles for --place, complex numbers with conjugates in pairs, e.g.
     /// "-2+2j,-2-2j,-0.5,-0.1" (all n of them; with --measure, as many as the gains place).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_name = "POLES")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        value_name = "POLES"
+    )]
     poles: Vec<String>,
     /// The inputs --place designs for (default: every input of the model).
     #[arg(long, value_delimiter = ',', value_name = "INPUT")]
@@ -95,15 +100,22 @@ fn weight(text: &str, what: &str) -> Result<(String, f64), Failure> {
 /// A complex number: `-2`, `-2+2j`, `-2 - 2.5j`, `3j`, `-j` (`i` also works).
 pub fn parse_complex(text: &str) -> Result<Complex<f64>, String> {
     let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-    let bad = || format!("`{}` is not a complex number (e.g. -2+2j, -0.5, 3j)", text.trim());
+    let bad = || {
+        format!(
+            "`{}` is not a complex number (e.g. -2+2j, -0.5, 3j)",
+            text.trim()
+        )
+    };
     let Some(body) = t.strip_suffix(['j', 'i']) else {
-        return finite(&t).map(|re| Complex::new(re, 0.0)).map_err(|_| bad());
+        return finite(&t)
+            .map(|re| Complex::new(re, 0.0))
+            .map_err(|_| bad());
     };
     // Split at the last + or − that is neither the leading sign nor an exponent's sign.
     let chars: Vec<(usize, char)> = body.char_indices().collect();
-    let split = (1..chars.len()).rev().find(|&i| {
-        matches!(chars[i].1, '+' | '-') && !matches!(chars[i - 1].1, 'e' | 'E')
-    });
+    let split = (1..chars.len())
+        .rev()
+        .find(|&i| matches!(chars[i].1, '+' | '-') && !matches!(chars[i - 1].1, 'e' | 'E'));
     let (re, im) = match split {
         Some(i) => (&body[..chars[i].0], &body[chars[i].0..]),
         None => ("0", body),
@@ -191,8 +203,7 @@ fn law_of(
 fn command_line() -> String {
     let quote = |a: String| {
         if !a.is_empty()
-            && a
-                .chars()
+            && a.chars()
                 .all(|c| c.is_ascii_alphanumeric() || "-_./=,:+#@%".contains(c))
         {
             a
@@ -264,8 +275,7 @@ pub fn run(args: &DesignArgs) -> Result<String, Failure> {
             "choose a design method: --lqr or --place --poles ...",
         ));
     }
-    if args.lqr && !(args.poles.is_empty() && args.measure.is_empty() && args.inputs.is_empty())
-    {
+    if args.lqr && !(args.poles.is_empty() && args.measure.is_empty() && args.inputs.is_empty()) {
         return Err(Failure::input(
             "--poles, --inputs and --measure go with --place (--lqr takes --q and --r)",
         ));
@@ -438,8 +448,20 @@ pub fn run(args: &DesignArgs) -> Result<String, Failure> {
             .law
             .iter()
             .map(|l| format!("--law {l}"))
-            .chain(args.model.law.feedback.iter().map(|f| format!("--feedback {f:?}")))
-            .chain(args.model.law.actuator.iter().map(|f| format!("--actuator {f}")))
+            .chain(
+                args.model
+                    .law
+                    .feedback
+                    .iter()
+                    .map(|f| format!("--feedback {f:?}")),
+            )
+            .chain(
+                args.model
+                    .law
+                    .actuator
+                    .iter()
+                    .map(|f| format!("--actuator {f}")),
+            )
             .collect::<Vec<_>>();
         let description = format!(
             "{} of the {} model of {}{}",

@@ -170,10 +170,17 @@ fn check_shapes(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Result<(), PlaceError> {
 /// The poles checked (finite, conjugates in pairs) and made exactly conjugate-symmetric,
 /// reordered so that each complex pole with Im > 0 is followed by its conjugate.
 pub fn pair_poles(poles: &[C64]) -> Result<Vec<C64>, PlaceError> {
-    if let Some(p) = poles.iter().find(|p| !p.re.is_finite() || !p.im.is_finite()) {
+    if let Some(p) = poles
+        .iter()
+        .find(|p| !p.re.is_finite() || !p.im.is_finite())
+    {
         return Err(PlaceError::Poles(format!("pole {p} is not finite")));
     }
-    let scale = poles.iter().map(|p| p.norm()).fold(0.0, f64::max).max(1e-300);
+    let scale = poles
+        .iter()
+        .map(|p| p.norm())
+        .fold(0.0, f64::max)
+        .max(1e-300);
     let mut used = vec![false; poles.len()];
     let mut out = Vec::with_capacity(poles.len());
     for i in 0..poles.len() {
@@ -326,7 +333,10 @@ fn knv0(
     let (q, r) = (qr.q(), qr.r());
     let z = r.view((0, 0), (m, m)).into_owned();
     let zmax = z.diagonal().abs().max();
-    if z.diagonal().iter().any(|d| d.abs() <= 1e-12 * zmax.max(1e-300)) {
+    if z.diagonal()
+        .iter()
+        .any(|d| d.abs() <= 1e-12 * zmax.max(1e-300))
+    {
         return Err(PlaceError::Shape(
             "the inputs are linearly dependent (rank B < m): drop one".into(),
         ));
@@ -366,7 +376,11 @@ fn knv0(
         let s = &bases[j];
         let mut v = DVector::<C64>::zeros(n);
         for c in 0..m {
-            let w = if c == occurrence % m { 1.0 } else { 0.1 / (c + 1) as f64 };
+            let w = if c == occurrence % m {
+                1.0
+            } else {
+                0.1 / (c + 1) as f64
+            };
             v += s.column(c) * C64::new(w, 0.0);
         }
         let v = &v / C64::new(v.norm(), 0.0);
@@ -441,9 +455,11 @@ fn matched(achieved: &[C64], requested: &[C64]) -> (Vec<C64>, f64) {
     let mut out = Vec::with_capacity(requested.len());
     let mut err: f64 = 0.0;
     for r in requested {
-        let best = (0..achieved.len())
-            .filter(|&k| !used[k])
-            .min_by(|&x, &y| (achieved[x] - r).norm().total_cmp(&(achieved[y] - r).norm()));
+        let best = (0..achieved.len()).filter(|&k| !used[k]).min_by(|&x, &y| {
+            (achieved[x] - r)
+                .norm()
+                .total_cmp(&(achieved[y] - r).norm())
+        });
         let Some(k) = best else { break };
         used[k] = true;
         out.push(achieved[k]);
@@ -649,9 +665,17 @@ mod tests {
         assert_eq!(p.method, "knv0");
         assert!(p.pole_error < 1e-10, "{}", p.pole_error);
         // A double pole with two inputs is allowed; a triple is not.
-        let p = place(&a, &b, &[c(-1.0, 0.0), c(-1.0, 0.0), c(-2.0, 0.0), c(-3.0, 0.0)]);
+        let p = place(
+            &a,
+            &b,
+            &[c(-1.0, 0.0), c(-1.0, 0.0), c(-2.0, 0.0), c(-3.0, 0.0)],
+        );
         assert!(p.unwrap().pole_error < 1e-8);
-        let e = place(&a, &b, &[c(-1.0, 0.0), c(-1.0, 0.0), c(-1.0, 0.0), c(-3.0, 0.0)]);
+        let e = place(
+            &a,
+            &b,
+            &[c(-1.0, 0.0), c(-1.0, 0.0), c(-1.0, 0.0), c(-3.0, 0.0)],
+        );
         assert!(matches!(e, Err(PlaceError::Poles(_))));
     }
 
