@@ -258,7 +258,7 @@ fn place_failure(e: PlaceError, ss: &phugoid::state_space::StateSpace) -> Failur
             d(a).total_cmp(&d(b))
         })
     {
-        return Failure::analysis(format!("{e} (the {} mode)", mode.name()));
+        return Failure::analysis(format!("{e}; it is the {} mode", mode.name()));
     }
     Failure::of(e)
 }

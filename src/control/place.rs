@@ -368,24 +368,28 @@ fn knv0(
             j += 1;
         }
     }
-    // Initial X: the k-th occurrence of a pole takes a different combination of its basis.
+    // Initial X: a fixed pseudo-random combination of each basis (complex for a complex
+    // pole, so that x and its conjugate are independent), normalized.
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
     let mut x = DMatrix::<C64>::zeros(n, n);
     let mut j = 0;
     while j < n {
-        let occurrence = poles[..j].iter().filter(|p| **p == poles[j]).count();
+        let complex = poles[j].im != 0.0;
         let s = &bases[j];
         let mut v = DVector::<C64>::zeros(n);
         for c in 0..m {
-            let w = if c == occurrence % m {
-                1.0
-            } else {
-                0.1 / (c + 1) as f64
-            };
-            v += s.column(c) * C64::new(w, 0.0);
+            let w = C64::new(1.0 + next(), if complex { next() } else { 0.0 });
+            v += s.column(c) * w;
         }
         let v = &v / C64::new(v.norm(), 0.0);
         x.set_column(j, &v);
-        if poles[j].im != 0.0 {
+        if complex {
             x.set_column(j + 1, &v.map(|c| c.conj()));
             j += 2;
         } else {
