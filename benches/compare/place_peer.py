@@ -30,5 +30,5 @@ K = work()
 err = np.max(np.abs(np.sort_complex(np.linalg.eigvals(A - B @ K)) - np.sort_complex(poles)))
 n = 500
 t = timeit.timeit(work, number=n) / n
-print(f"scipy {scipy.__version__}: place_poles (method {place_poles(A, B, poles).method!r}), "
+print(f"scipy {scipy.__version__}: place_poles, "
       f"4 states, 2 inputs: {t * 1e6:.1f} us per call (pole error {err:.1e})")

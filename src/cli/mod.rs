@@ -133,12 +133,16 @@ enum Command {
             every point: gain, branch, real_rad_s, imag_rad_s, wn_rad_s, zeta (docs/output.md)"
     )]
     RootLocus(root_locus::RootLocusArgs),
-    /// State-feedback design: LQR by the Riccati equation (issue #15), the law and the closed-loop modes.
+    /// State-feedback design: LQR by the Riccati equation, pole placement (issue #15), the law and the closed-loop modes.
     #[command(after_help = "Examples:\n  \
         phugoid design aircraft/a4-skyhawk.toml --lqr --r elevator=1\n      \
             LQR of the A-4 longitudinal model with Q = I: K, the Riccati residual, closed-loop modes\n  \
         phugoid design aircraft/a4-skyhawk.toml --lqr --q alpha=10,q=1 --r elevator=1 --format csv\n      \
-            the gains, one row per input and state (k_lqr of u = -K x, k_durham = -k_lqr)")]
+            the gains, one row per input and state (k_lqr of u = -K x, k_durham = -k_lqr)\n  \
+        phugoid design aircraft/relaxed-stability-lateral.toml --place --poles=-2+2j,-2-2j,-3.5,-0.05\n      \
+            pole placement with both inputs (Kautsky-Nichols-Van Dooren)\n  \
+        phugoid design aircraft/relaxed-stability-longitudinal.toml --place --poles=-2+2j,-2-2j --measure alpha,q --write-law sp.toml\n      \
+            alpha and q to the elevator, short period at -2 +- 2j (Durham problem 12.1(b)), law written for --law sp.toml")]
     Design(design::DesignArgs),
     /// Trim a nonlinear model (level, climb, turn, pull-up, sideslip) and linearize it (Durham ch. 7-8).
     #[command(after_help = "Examples:\n  \

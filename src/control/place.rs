@@ -480,6 +480,9 @@ fn closed_loop(
     crate::eigen::eigenvalues(&(a - b * k)).map_err(|e| PlaceError::Shape(e.to_string()))
 }
 
+/// A gain, its method, sweeps, rcond(X), matched poles and pole error.
+type Candidate = (DMatrix<f64>, &'static str, usize, f64, Vec<C64>, f64);
+
 /// Place the eigenvalues of A − B K at `poles` (all n of them; module docs).
 pub fn place(a: &DMatrix<f64>, b: &DMatrix<f64>, poles: &[C64]) -> Result<Placement, PlaceError> {
     check_shapes(a, b)?;
@@ -507,7 +510,7 @@ pub fn place(a: &DMatrix<f64>, b: &DMatrix<f64>, poles: &[C64]) -> Result<Placem
         .iter()
         .enumerate()
         .all(|(i, p)| poles[..i].iter().all(|q| q != p));
-    let mut best: Option<(DMatrix<f64>, &'static str, usize, f64, Vec<C64>, f64)> = None;
+    let mut best: Option<Candidate> = None;
     if m == 1 {
         let k = ackermann(a, b, &poles)?;
         let (got, err) = matched(&closed_loop(a, b, &k)?, &poles);
@@ -522,7 +525,7 @@ pub fn place(a: &DMatrix<f64>, b: &DMatrix<f64>, poles: &[C64]) -> Result<Placem
     }
     let (k, method, sweeps, rcond, got, err) = best.expect("one method ran");
     let tol = if distinct { 1e-6 } else { 1e-3 };
-    if !(err <= tol) {
+    if err.is_nan() || err > tol {
         return Err(PlaceError::Inaccurate { error: err });
     }
     Ok(Placement {
