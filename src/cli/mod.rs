@@ -141,8 +141,8 @@ enum Command {
             the gains, one row per input and state (k_lqr of u = -K x, k_durham = -k_lqr)\n  \
         phugoid design aircraft/relaxed-stability-lateral.toml --place --poles=-2+2j,-2-2j,-3.5,-0.05\n      \
             pole placement with both inputs (Kautsky-Nichols-Van Dooren)\n  \
-        phugoid design aircraft/relaxed-stability-longitudinal.toml --place --poles=-2+2j,-2-2j --measure alpha,q --write-law sp.toml\n      \
-            alpha and q to the elevator, short period at -2 +- 2j (Durham problem 12.1(b)), law written for --law sp.toml")]
+        phugoid design aircraft/relaxed-stability-longitudinal.toml --place --poles=-2+2j,-2-2j --measure alpha,q --format json\n      \
+            alpha and q to the elevator, short period at -2 +- 2j (Durham problem 12.1(b)); add --write-law FILE to keep the law")]
     Design(design::DesignArgs),
     /// Trim a nonlinear model (level, climb, turn, pull-up, sideslip) and linearize it (Durham ch. 7-8).
     #[command(after_help = "Examples:\n  \
