@@ -18,7 +18,8 @@
 //! 6. [`linear`] (Durham ch. 8 and app. A/B linearization and transformations), then
 //!    [`trim`] (trim and numerical linearization);
 //! 7. analyses: [`modes`], [`transfer`], [`quality`], [`orbital`], [`allocation`] (control
-//!    allocation and the attainable moment set, Durham §13.3);
+//!    allocation and the attainable moment set, Durham §13.3), then [`inversion`] (linear
+//!    dynamic inversion, Durham §13.2, over the control laws);
 //! 8. [`flight_condition`]: a file and a flight condition to the linear models the
 //!    analyses read — what the command line calls;
 //! 9. presentation: [`report`] (every table, CSV and JSON) and [`plot`] (SVG).
@@ -49,6 +50,7 @@ pub mod effector;
 pub mod eigen;
 pub mod error;
 pub mod flight_condition;
+pub mod inversion;
 pub mod kinematics;
 pub mod linear;
 pub mod modes;

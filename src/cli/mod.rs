@@ -26,6 +26,7 @@ mod completions;
 mod design;
 mod flying_qualities;
 mod init;
+mod inversion;
 mod linearize;
 mod man;
 mod modes;
@@ -210,6 +211,15 @@ enum Command {
         phugoid allocate examples/allocation/durham-13-40.toml --rate-limits 2 --dt 0.1s --moment 0.3,0.2,0.1 --moment 0.6,0.4,0.2 --method wls\n      \
             frame-wise: each demand is a frame, surfaces move at most rate*dt from the last")]
     Allocate(allocate::AllocateArgs),
+    /// Linear dynamic inversion (Durham §13.2): the law u = B1^-1 (x1dot_des - A1 x), the closed loop, the zero dynamics and the command transfer functions.
+    #[command(after_help = "Examples:\n  \
+        phugoid inversion aircraft/m2-f2.toml --controlled p,r\n      \
+            Durham §13.2.1 (Omega = I): B1^-1, eq. 13.15, the zero dynamics (beta), beta/r_c (eq. 13.27)\n  \
+        phugoid inversion aircraft/m2-f2.toml --controlled p,r --outer phi:p=0.5\n      \
+            the bank-angle command of §13.2.2: p_c = 0.5 (phi_c - phi)\n  \
+        phugoid inversion aircraft/m2-f2.toml --controlled p,r --bandwidth p=2,r=1 --write-law inv.toml\n      \
+            the law as a [control_law] file: phugoid modes aircraft/m2-f2.toml --law inv.toml")]
+    Inversion(inversion::InversionArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -455,6 +465,7 @@ pub fn run() -> i32 {
         Command::Transfer(args) => transfer::run(&args),
         Command::RootLocus(args) => root_locus::run(&args),
         Command::Design(args) => design::run(&args),
+        Command::Inversion(args) => inversion::run(&args),
         Command::Orbital(args) => orbital::run_orbital(&args),
         Command::OrbitalSweep(args) => orbital::run_sweep(&args),
         Command::EnginePlane(args) => orbital::run_plane(&args),

@@ -89,7 +89,8 @@ pub fn factored_text(gain: f64, roots: &[Root], quadratic: bool) -> String {
     parts.join(" ")
 }
 
-fn roots_text(roots: &[Root]) -> String {
+/// Roots for people: `-1.000, -0.5000 ± j0.5000` (one of each conjugate pair), `none`.
+pub fn roots_text(roots: &[Root]) -> String {
     if roots.is_empty() {
         return "none".to_string();
     }

@@ -15,6 +15,7 @@ mod eigen_clusters;
 mod eigen_large;
 mod f16_check_case;
 mod fuzz;
+mod inversion;
 mod kinematics_durham;
 mod layering;
 mod linearize_a4;
