@@ -30,19 +30,16 @@ pub fn law_toml(inv: &Inversion, ss: &StateSpace, name: &str, description: &str)
         inv.model
     ));
     for (i, input) in ss.inputs.iter().enumerate() {
-        let row = inv
-            .controlled
-            .iter()
-            .enumerate()
-            .map(|(j, &c)| {
-                format!(
-                    "{}*{}_c",
-                    number(inv.command_gain[(i, j)]),
-                    ss.states[c].name
-                )
-            })
-            .collect::<Vec<_>>()
-            .join(" + ");
+        let mut row = String::new();
+        for (j, &c) in inv.controlled.iter().enumerate() {
+            let g = inv.command_gain[(i, j)];
+            let term = format!("{}*{}_c", number(g.abs()), ss.states[c].name);
+            row = match (row.is_empty(), g < 0.0) {
+                (true, false) => term,
+                (true, true) => format!("-{term}"),
+                (false, neg) => format!("{row} {} {term}", if neg { '-' } else { '+' }),
+            };
+        }
         out.push_str(&format!("#   r_{} = {row}\n", input.name));
     }
     out.push_str(&format!("[control_law.{name}]\n"));
