@@ -217,8 +217,8 @@ enum Command {
             Durham §13.2.1 (Omega = I): B1^-1, eq. 13.15, the zero dynamics (beta), beta/r_c (eq. 13.27)\n  \
         phugoid inversion aircraft/m2-f2.toml --controlled p,r --outer phi:p=0.5\n      \
             the bank-angle command of §13.2.2: p_c = 0.5 (phi_c - phi)\n  \
-        phugoid inversion aircraft/m2-f2.toml --controlled p,r --bandwidth p=2,r=1 --write-law inv.toml\n      \
-            the law as a [control_law] file: phugoid modes aircraft/m2-f2.toml --law inv.toml")]
+        phugoid inversion aircraft/m2-f2.toml --controlled p,r --bandwidth p=2,r=1 --format csv\n      \
+            every matrix entry; add --write-law inv.toml to save the law for modes --law inv.toml")]
     Inversion(inversion::InversionArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
