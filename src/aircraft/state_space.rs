@@ -60,18 +60,7 @@ impl Context<'_> {
                         ));
                     }
                 }
-                for u in unit_list {
-                    if let Err(suggestion) = crate::units::check_unit_label(u) {
-                        let mut e = format!(
-                            "unknown unit `{u}` in {unit_key} (units: m, ft, m/s, ft/s, kt, rad, \
-                             deg, rad/s, deg/s, s, g, 1 for a pure number)"
-                        );
-                        if let Some(s) = suggestion {
-                            e.push_str(&format!("; did you mean `{s}`?"));
-                        }
-                        return Err(self.error_at(&at(unit_key), e));
-                    }
-                }
+                self.check_units(&at(unit_key), unit_key, unit_list)?;
             }
             if let Some(t) = &m.time_unit
                 && t != "s"
@@ -165,14 +154,7 @@ impl Context<'_> {
                 ));
             }
         }
-        for u in &units {
-            if crate::units::check_unit_label(u).is_err() {
-                return Err(self.error_at(
-                    &at("output_units"),
-                    format!("unknown unit `{u}` in output_units"),
-                ));
-            }
-        }
+        self.check_units(&at("output_units"), "output_units", &units)?;
         let c = self.matrix(&at("C"), c, p, n, "C must be p × n (outputs × states)")?;
         let d = match &m.d {
             Some(d) => self.matrix(&at("D"), d, p, nu, "D must be p × m (outputs × inputs)")?,
@@ -185,6 +167,24 @@ impl Context<'_> {
                 d: d.row(i).iter().copied().collect(),
             })
             .collect())
+    }
+
+    /// Every unit label of `units` (the list at `path`, key `unit_key`) is one the grammar
+    /// knows.
+    fn check_units(&self, path: &[&str], unit_key: &str, units: &[String]) -> Checked<()> {
+        for u in units {
+            if let Err(suggestion) = crate::units::check_unit_label(u) {
+                let mut e = format!(
+                    "unknown unit `{u}` in {unit_key} (units: m, ft, m/s, ft/s, kt, rad, \
+                     deg, rad/s, deg/s, s, g, 1 for a pure number)"
+                );
+                if let Some(s) = suggestion {
+                    e.push_str(&format!("; did you mean `{s}`?"));
+                }
+                return Err(self.error_at(path, e));
+            }
+        }
+        Ok(())
     }
 
     pub(super) fn matrix(

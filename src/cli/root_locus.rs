@@ -138,19 +138,7 @@ pub fn run(args: &RootLocusArgs) -> Result<String, Failure> {
     let plant = Loop::new(ss, &args.input, &args.output, &ctx).map_err(|e| match e {
         // Name every model's inputs when none has the input.
         LocusError::Control(ControlError::UnknownInput { .. }) if with_input.is_empty() => {
-            Failure::of(ControlError::UnknownInput {
-                name: args.input.clone(),
-                model: models
-                    .iter()
-                    .map(|m| m.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(" or "),
-                known: models
-                    .iter()
-                    .flat_map(|m| m.inputs.iter().map(|s| s.name.as_str()))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            })
+            Failure::of(ControlError::unknown_input(&args.input, &models))
         }
         e => Failure::of(e),
     })?;

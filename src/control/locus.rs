@@ -216,20 +216,7 @@ impl Loop {
                 return Err(LocusError::NotSiso(name.to_string()));
             }
         }
-        let j = ss
-            .inputs
-            .iter()
-            .position(|s| s.name == input)
-            .ok_or_else(|| ControlError::UnknownInput {
-                name: input.to_string(),
-                model: ss.name.clone(),
-                known: ss
-                    .inputs
-                    .iter()
-                    .map(|s| s.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            })?;
+        let j = super::input_index(ss, input)?;
         let o = transfer::output(ss, output, ctx).map_err(|e| ControlError::UnknownOutput {
             name: output.to_string(),
             reason: e.to_string(),

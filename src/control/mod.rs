@@ -169,6 +169,33 @@ pub enum ControlError {
     },
 }
 
+impl ControlError {
+    /// `name` is an input of none of `models`: the error naming them and their inputs.
+    pub fn unknown_input(name: &str, models: &[StateSpace]) -> ControlError {
+        ControlError::UnknownInput {
+            name: name.to_string(),
+            model: models
+                .iter()
+                .map(|m| m.name.as_str())
+                .collect::<Vec<_>>()
+                .join(" or "),
+            known: models
+                .iter()
+                .flat_map(|m| m.inputs.iter().map(|s| s.name.as_str()))
+                .collect::<Vec<_>>()
+                .join(", "),
+        }
+    }
+}
+
+/// The index of input `name` of `ss`, or [`ControlError::UnknownInput`].
+pub fn input_index(ss: &StateSpace, name: &str) -> Result<usize, ControlError> {
+    ss.inputs
+        .iter()
+        .position(|s| s.name == name)
+        .ok_or_else(|| ControlError::unknown_input(name, std::slice::from_ref(ss)))
+}
+
 impl Classify for ControlError {
     fn kind(&self) -> ErrorKind {
         ErrorKind::Input
@@ -190,21 +217,7 @@ pub fn close_loop(
 ) -> Result<StateSpace, ControlError> {
     let n = ss.n_states();
     let m = ss.inputs.len();
-    let input_index = |name: &str| {
-        ss.inputs
-            .iter()
-            .position(|s| s.name == name)
-            .ok_or_else(|| ControlError::UnknownInput {
-                name: name.to_string(),
-                model: ss.name.clone(),
-                known: ss
-                    .inputs
-                    .iter()
-                    .map(|s| s.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            })
-    };
+    let input_index = |name: &str| input_index(ss, name);
     // Actuators.
     let mut act: Vec<(usize, f64)> = Vec::new();
     for a in &law.actuators {
@@ -452,19 +465,7 @@ pub fn close_loops(
     let has = |ss: &StateSpace, name: &str| ss.inputs.iter().any(|s| s.name == name);
     for name in law.inputs() {
         if !models.iter().any(|ss| has(ss, name)) {
-            return Err(ControlError::UnknownInput {
-                name: name.clone(),
-                model: models
-                    .iter()
-                    .map(|m| m.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(" or "),
-                known: models
-                    .iter()
-                    .flat_map(|m| m.inputs.iter().map(|s| s.name.as_str()))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            });
+            return Err(ControlError::unknown_input(name, models));
         }
     }
     if let Some(ic) = law.interconnects.iter().find(|i| {
