@@ -234,13 +234,21 @@ pub fn output_count(duration_s: f64, dt_s: f64) -> f64 {
     (duration_s / dt_s - 1e-9).ceil().max(1.0) + 1.0
 }
 
-/// Output time k of `n_out` (see [`output_count`]).
-fn output_time(t0: f64, k: u64, n_out: u64, dt: f64, duration: f64) -> f64 {
-    if k + 1 >= n_out {
-        t0 + duration
-    } else {
-        t0 + k as f64 * dt
-    }
+/// The most output times [`integrate`] accepts (they are held in memory).
+const MAX_OUTPUT_TIMES: f64 = 1e8;
+
+/// The output times t₀ + k·dt of a run of `duration_s` (see [`output_count`]).
+pub fn output_times(t0: f64, duration_s: f64, dt_s: f64) -> Vec<f64> {
+    let n_out = output_count(duration_s, dt_s) as u64;
+    (0..n_out)
+        .map(|k| {
+            if k + 1 >= n_out {
+                t0 + duration_s
+            } else {
+                t0 + k as f64 * dt_s
+            }
+        })
+        .collect()
 }
 
 /// Integrate from (t0, x0) for `duration_s`, calling `output(t, x)` at t0 + k·dt. The
@@ -252,13 +260,50 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64])>(
     x0: &[f64],
     duration_s: f64,
     dt_s: f64,
-    mut output: F,
+    output: F,
 ) -> Result<IntegrationReport, IntegrateError> {
     for (what, value) in [("duration", duration_s), ("output interval", dt_s)] {
         if !(value > 0.0 && value.is_finite()) {
             return Err(IntegrateError::BadParameter { what, value });
         }
     }
+    let count = output_count(duration_s, dt_s);
+    if count.is_nan() || count > MAX_OUTPUT_TIMES {
+        return Err(IntegrateError::BadParameter {
+            what: "number of output times (at most 1e8)",
+            value: count,
+        });
+    }
+    integrate_at(
+        system,
+        integrator,
+        x0,
+        &output_times(t0, duration_s, dt_s),
+        output,
+    )
+}
+
+/// Integrate from (`times[0]`, x0) to the last of `times` (strictly increasing, at least
+/// two), calling `output(t, x)` at each of them; RK4 cuts each interval into the fewest
+/// equal steps no longer than its step. The stopping event, if any, adds a last output at
+/// the located event time.
+pub fn integrate_at<S: OdeSystem, F: FnMut(f64, &[f64])>(
+    system: &S,
+    integrator: &Integrator,
+    x0: &[f64],
+    times: &[f64],
+    mut output: F,
+) -> Result<IntegrationReport, IntegrateError> {
+    let increasing = times.len() >= 2
+        && times.iter().all(|t| t.is_finite())
+        && times.windows(2).all(|w| w[1] > w[0]);
+    if !increasing {
+        return Err(IntegrateError::BadParameter {
+            what: "output times (at least two, increasing)",
+            value: times.len() as f64,
+        });
+    }
+    let t0 = times[0];
     let n = system.dim();
     if x0.len() != n || x0.iter().any(|v| !v.is_finite()) {
         return Err(IntegrateError::BadInitialState { expected: n });
@@ -277,7 +322,6 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64])>(
             value: g,
         });
     }
-    let n_out = output_count(duration_s, dt_s) as u64;
     match integrator {
         Integrator::Rk4(o) => {
             if !(o.step_s > 0.0 && o.step_s.is_finite()) {
@@ -286,15 +330,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64])>(
                     value: o.step_s,
                 });
             }
-            Ok(rk4(
-                system,
-                o,
-                t0,
-                x,
-                f0,
-                (n_out, dt_s, duration_s),
-                &mut output,
-            ))
+            Ok(rk4(system, o, x, f0, times, &mut output))
         }
         Integrator::Dopri5(o) => {
             for (what, value) in [
@@ -305,15 +341,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64])>(
                     return Err(IntegrateError::BadParameter { what, value });
                 }
             }
-            Ok(dopri5(
-                system,
-                o,
-                t0,
-                x,
-                f0,
-                (n_out, dt_s, duration_s),
-                &mut output,
-            ))
+            Ok(dopri5(system, o, x, f0, times, &mut output))
         }
     }
 }
@@ -382,12 +410,12 @@ fn hermite(x0: &[f64], f0: &[f64], x1: &[f64], f1: &[f64], h: f64, theta: f64, o
 fn rk4<S: OdeSystem, F: FnMut(f64, &[f64])>(
     system: &S,
     o: &Rk4Options,
-    t0: f64,
     mut x: Vec<f64>,
     mut f0: Vec<f64>,
-    (n_out, dt, duration): (u64, f64, f64),
+    times: &[f64],
     output: &mut F,
 ) -> IntegrationReport {
+    let t0 = times[0];
     let n = x.len();
     let mut w = Work::new(n);
     let mut stats = IntegratorStats {
@@ -397,12 +425,13 @@ fn rk4<S: OdeSystem, F: FnMut(f64, &[f64])>(
     };
     output(t0, &x);
     let mut g_prev = system.event(t0, &x);
-    let sub = (dt / o.step_s * (1.0 - 1e-12)).ceil().max(1.0) as u64;
     let mut t = t0;
     let finish = |termination, stats: IntegratorStats| IntegrationReport { termination, stats };
-    for k in 1..n_out {
-        let t_end = output_time(t0, k, n_out, dt, duration);
+    for &t_end in &times[1..] {
         let t_start = t;
+        let sub = ((t_end - t_start) / o.step_s * (1.0 - 1e-12))
+            .ceil()
+            .max(1.0) as u64;
         for j in 0..sub {
             if stats.steps >= o.max_steps {
                 return finish(Termination::StepCap { steps: stats.steps }, stats);
@@ -604,12 +633,13 @@ fn initial_step<S: OdeSystem>(
 fn dopri5<S: OdeSystem, F: FnMut(f64, &[f64])>(
     system: &S,
     o: &Dopri5Options,
-    t0: f64,
     mut x: Vec<f64>,
     f0: Vec<f64>,
-    (n_out, dt, duration): (u64, f64, f64),
+    times: &[f64],
     output: &mut F,
 ) -> IntegrationReport {
+    let t0 = times[0];
+    let n_out = times.len();
     let n = x.len();
     let mut w = Work::new(n);
     let mut dense = Dense {
@@ -621,7 +651,7 @@ fn dopri5<S: OdeSystem, F: FnMut(f64, &[f64])>(
         final_time_s: t0,
         ..Default::default()
     };
-    let t_final = t0 + duration;
+    let t_final = times[n_out - 1];
     let hmax = o.max_step_s.unwrap_or(f64::INFINITY).min(t_final - t0);
     w.k[0].copy_from_slice(&f0);
     let mut h = match o.initial_step_s {
@@ -633,7 +663,7 @@ fn dopri5<S: OdeSystem, F: FnMut(f64, &[f64])>(
         }
     };
     output(t0, &x);
-    let mut next_out = 1u64;
+    let mut next_out = 1usize;
     let mut t = t0;
     let mut g_prev = system.event(t0, &x);
     let mut rejections = 0u32;
@@ -759,7 +789,7 @@ fn dopri5<S: OdeSystem, F: FnMut(f64, &[f64])>(
         };
         let stop_at = event_time.unwrap_or(t_new);
         while next_out < n_out {
-            let to = output_time(t0, next_out, n_out, dt, duration);
+            let to = times[next_out];
             if to > stop_at + 1e-12 * to.abs().max(1.0) {
                 break;
             }

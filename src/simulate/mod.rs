@@ -1,6 +1,9 @@
 //! Nonlinear 6-DOF simulation of a rigid vehicle over a flat, spherical or WGS-84 Earth
 //! (`phugoid simulate`), verified against the NESC check cases (NASA TM-2015-218675).
 //!
+//! * [`input_spec`] — their text forms (`elevator=doublet(2deg, at=1s, width=0.5s)`, CSV);
+//! * [`inputs`] — control inputs as functions of time (steps, doublets, 3-2-1-1, ramps,
+//!   tables) with their breakpoints;
 //! * [`integrate`] — RK4 and Dormand–Prince 5(4) with dense output and events;
 //! * [`earth`] — Earth models, gravity, geodetic coordinates, local NED;
 //! * [`air`], [`wind`] — the air mass along the trajectory;
@@ -16,6 +19,8 @@
 
 pub mod air;
 pub mod earth;
+pub mod input_spec;
+pub mod inputs;
 pub mod integrate;
 pub mod nonlinear;
 pub mod response;
@@ -29,6 +34,7 @@ pub use crate::dynamics::rigid_body::{
 };
 pub use air::{AirProperties, Atmosphere, AtmosphereTable};
 pub use earth::{EarthModel, Ellipsoid, Flat, Sphere};
+pub use inputs::{ControlSchedule, InputError, InputSignal, Shape};
 pub use integrate::{Dopri5Options, Integrator, IntegratorStats, Rk4Options, Termination};
 pub use response::{Channel, SignalGroup, TimeResponse, Warning, WarningKind};
 pub use rigid_body::{RigidBodySystem, Snapshot};
@@ -95,6 +101,9 @@ pub enum SimulateError {
     /// The integrator could not start.
     #[error("{0}")]
     Integrate(#[from] IntegrateError),
+    /// An input signal is not usable.
+    #[error("input signal: {0}")]
+    Input(#[from] InputError),
     /// The run would produce too many rows.
     #[error(
         "a duration of {duration_s} s at an output interval of {interval_s} s gives {points:.3e} \
@@ -119,6 +128,23 @@ pub fn simulate<V: Vehicle + ?Sized>(
     controls: &[f64],
     options: &SimulationOptions,
 ) -> Result<TimeResponse, SimulateError> {
+    simulate_inputs(
+        vehicle,
+        initial,
+        &ControlSchedule::constant(controls),
+        options,
+    )
+}
+
+/// Simulate `vehicle` from `initial` with the controls of `schedule`: the run is integrated
+/// piece by piece between the schedule's breakpoints (every jump of a step, pulse, doublet
+/// or multistep, every kink of a ramp), so that no step straddles a discontinuity.
+pub fn simulate_inputs<V: Vehicle + ?Sized>(
+    vehicle: &V,
+    initial: &InitialCondition,
+    schedule: &ControlSchedule,
+    options: &SimulationOptions,
+) -> Result<TimeResponse, SimulateError> {
     for (what, value) in [
         ("duration", options.duration_s),
         ("output interval", options.output_interval_s),
@@ -136,25 +162,26 @@ pub fn simulate<V: Vehicle + ?Sized>(
             max: options.max_output_points,
         });
     }
-    let system = RigidBodySystem::new(
-        vehicle,
-        options.earth,
-        &options.atmosphere,
-        options.wind,
-        controls,
-        options.ground_altitude_m,
-    )?;
-    let x0 = system.initial_state(initial)?;
+    schedule.validate()?;
+    let system = |piece_s: f64| {
+        RigidBodySystem::with_schedule(
+            vehicle,
+            options.earth,
+            &options.atmosphere,
+            options.wind,
+            schedule,
+            piece_s,
+            options.ground_altitude_m,
+        )
+    };
+    let first = system(0.0)?;
+    let x0 = first.initial_state(initial)?;
     let units = options.units;
-    let signals = signals::output_signals(&options.earth, units, system.mass().mass_kg);
+    let signals = signals::output_signals(&options.earth, units, first.mass().mass_kg);
     let mut response = TimeResponse {
         time_s: Vec::with_capacity(points as usize),
         states: state_channels(vehicle, units),
-        inputs: vehicle
-            .control_labels()
-            .into_iter()
-            .map(|(n, u)| Channel::new(n, u))
-            .collect(),
+        inputs: Vec::new(),
         outputs: signals
             .iter()
             .map(|s| Channel::new(s.name.clone(), s.unit))
@@ -163,52 +190,106 @@ pub fn simulate<V: Vehicle + ?Sized>(
         stats: None,
         warnings: Vec::new(),
     };
+    let mut input_scale = Vec::new();
+    for (name, unit) in vehicle.control_labels() {
+        let (channel, scale) = input_channel(&name, &unit, units);
+        response.inputs.push(channel);
+        input_scale.push(scale);
+    }
     let length = 1.0 / units_length(units);
     let mut first_lock: Option<f64> = None;
     let mut first_still: Option<f64> = None;
     let mut first_unavailable: Option<(f64, String)> = None;
-    let report = integrate::integrate(
-        &system,
-        &options.integrator,
-        0.0,
-        &x0,
-        options.duration_s,
-        options.output_interval_s,
-        |t, x| {
-            response.time_s.push(t);
-            for (i, c) in response.states.iter_mut().enumerate() {
-                let scale = match i {
-                    0..6 => length,
-                    _ => 1.0,
-                };
-                c.values.push(x[i] * scale);
-            }
-            for (c, u) in response.inputs.iter_mut().zip(controls) {
-                c.values.push(*u);
-            }
-            match system.snapshot(t, x) {
-                Ok(s) => {
-                    if s.gimbal_locked && first_lock.is_none() {
-                        first_lock = Some(t);
-                    }
-                    if s.air.airspeed_m_s == 0.0 && first_still.is_none() {
-                        first_still = Some(t);
-                    }
-                    for (c, sig) in response.outputs.iter_mut().zip(&signals) {
-                        c.values.push(sig.value(&s));
-                    }
+    let mut u = vec![0.0; schedule.base.len()];
+    let mut record = |sys: &RigidBodySystem<'_, V>, t: f64, x: &[f64]| {
+        response.time_s.push(t);
+        for (i, c) in response.states.iter_mut().enumerate() {
+            let scale = match i {
+                0..6 => length,
+                _ => 1.0,
+            };
+            c.values.push(x[i] * scale);
+        }
+        sys.controls_at(t, &mut u);
+        for ((c, v), k) in response.inputs.iter_mut().zip(&u).zip(&input_scale) {
+            c.values.push(v * k);
+        }
+        match sys.snapshot(t, x) {
+            Ok(s) => {
+                if s.gimbal_locked && first_lock.is_none() {
+                    first_lock = Some(t);
                 }
-                Err(e) => {
-                    if first_unavailable.is_none() {
-                        first_unavailable = Some((t, e.message));
-                    }
-                    for c in response.outputs.iter_mut() {
-                        c.values.push(f64::NAN);
-                    }
+                if s.air.airspeed_m_s == 0.0 && first_still.is_none() {
+                    first_still = Some(t);
+                }
+                for (c, sig) in response.outputs.iter_mut().zip(&signals) {
+                    c.values.push(sig.value(&s));
                 }
             }
-        },
-    )?;
+            Err(e) => {
+                if first_unavailable.is_none() {
+                    first_unavailable = Some((t, e.message));
+                }
+                for c in response.outputs.iter_mut() {
+                    c.values.push(f64::NAN);
+                }
+            }
+        }
+    };
+    // The output grid, cut at the breakpoints: each segment ends at a breakpoint or at the
+    // end of the run, and rows are recorded only at the grid's times (and at a stopping
+    // event).
+    let grid = integrate::output_times(0.0, options.duration_s, options.output_interval_s);
+    let mut ends = schedule.breakpoints(0.0, options.duration_s);
+    ends.push(options.duration_s);
+    let mut x = x0;
+    let mut t_start = 0.0;
+    let mut next = 0usize; // next grid time to record
+    let mut start_on_grid = false;
+    let mut stats = IntegratorStats::default();
+    let mut termination = Termination::ReachedEnd;
+    for (segment, &t_end) in ends.iter().enumerate() {
+        let sys = system(0.5 * (t_start + t_end))?;
+        let mut times = vec![t_start];
+        let first_inside = next + usize::from(next < grid.len() && grid[next] <= t_start);
+        let mut k = first_inside;
+        while k < grid.len() && grid[k] < t_end {
+            times.push(grid[k]);
+            k += 1;
+        }
+        times.push(t_end);
+        let end_on_grid = k < grid.len() && grid[k] == t_end;
+        let last_segment = segment + 1 == ends.len();
+        let mut last = x.clone();
+        let mut calls = 0usize;
+        let report = integrate::integrate_at(&sys, &options.integrator, &x, &times, |t, xs| {
+            let is_start = calls == 0;
+            calls += 1;
+            // A grid time at a breakpoint is recorded at the start of the next segment, so
+            // that its controls are the values from then on (steps are right-continuous).
+            let record_it = if is_start {
+                segment == 0 || start_on_grid
+            } else {
+                t != t_end || (end_on_grid && last_segment)
+            };
+            if record_it {
+                record(&sys, t, xs);
+            }
+            last.copy_from_slice(xs);
+        })?;
+        next = if end_on_grid { k + 1 } else { k };
+        start_on_grid = end_on_grid;
+        stats.steps += report.stats.steps;
+        stats.rejected += report.stats.rejected;
+        stats.evaluations += report.stats.evaluations;
+        stats.final_time_s = report.stats.final_time_s;
+        if !report.termination.reached_end() {
+            termination = report.termination;
+            break;
+        }
+        x = last;
+        t_start = t_end;
+    }
     if let Some(t) = first_lock {
         response.warnings.push(Warning {
             kind: WarningKind::GimbalLock,
@@ -235,21 +316,38 @@ pub fn simulate<V: Vehicle + ?Sized>(
             message: format!("outputs could not be computed at t = {t} s ({m}): NaN"),
         });
     }
-    if !report.termination.reached_end() {
+    if !termination.reached_end() {
         response.warnings.push(Warning {
             kind: WarningKind::StoppedEarly,
-            time_s: Some(report.stats.final_time_s),
+            time_s: Some(stats.final_time_s),
             message: format!(
                 "the run ended at t = {} s of {} s: {}",
-                report.stats.final_time_s,
+                stats.final_time_s,
                 options.duration_s,
-                report.termination.describe()
+                termination.describe()
             ),
         });
     }
-    response.termination = report.termination;
-    response.stats = Some(report.stats);
+    response.termination = termination;
+    response.stats = Some(stats);
     Ok(response)
+}
+
+/// The output channel of a control (angles in degrees, forces in lbf or N, fractions as
+/// they are: `elevator_deg`, `throttle`) and the factor from its SI value.
+fn input_channel(name: &str, unit: &str, units: UnitSystem) -> (Channel, f64) {
+    match (unit, units) {
+        ("rad", _) => (
+            Channel::new(format!("{name}_deg"), "deg"),
+            1f64.to_degrees(),
+        ),
+        ("N", UnitSystem::Imperial) => (
+            Channel::new(format!("{name}_lbf"), "lbf"),
+            1.0 / crate::units::POUND_FORCE,
+        ),
+        ("N", UnitSystem::Si) => (Channel::new(format!("{name}_N"), "N"), 1.0),
+        _ => (Channel::new(name, unit), 1.0),
+    }
 }
 
 fn units_length(units: UnitSystem) -> f64 {

@@ -21,12 +21,6 @@ pub struct NonlinearVehicle<'a> {
 /// The model cannot be flown by the simulator.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum NonlinearVehicleError {
-    /// Aerodynamics that depend on α̇ make the equations implicit; the simulator does not
-    /// iterate them yet.
-    #[error(
-        "the aerodynamic model depends on the rate of change of angle of attack, which the 6-DOF simulator does not support yet"
-    )]
-    AlphaDot,
     /// The state vector has the wrong length.
     #[error("state vector has {got} entries, the model has {expected}")]
     StateSize {
@@ -38,12 +32,10 @@ pub enum NonlinearVehicleError {
 }
 
 impl<'a> NonlinearVehicle<'a> {
-    /// Wrap a model (refused if its aerodynamics use α̇).
-    pub fn new(model: &'a NonlinearModel) -> Result<Self, NonlinearVehicleError> {
-        if model.aero.uses_alpha_dot() {
-            return Err(NonlinearVehicleError::AlphaDot);
-        }
-        Ok(NonlinearVehicle { model })
+    /// Wrap a model (aerodynamics that use α̇, such as Durham's derivative models, make the
+    /// equations implicit; the simulator iterates them).
+    pub fn new(model: &'a NonlinearModel) -> Self {
+        NonlinearVehicle { model }
     }
 }
 
@@ -82,6 +74,10 @@ impl Vehicle for NonlinearVehicle<'_> {
             .collect()
     }
 
+    fn uses_alpha_dot(&self) -> bool {
+        self.model.aero.uses_alpha_dot()
+    }
+
     fn loads(
         &self,
         air: &AirState,
@@ -93,7 +89,7 @@ impl Vehicle for NonlinearVehicle<'_> {
             airspeed_m_s: air.airspeed_m_s,
             alpha_rad: air.alpha_rad,
             beta_rad: air.beta_rad,
-            alpha_dot_rad_s: 0.0,
+            alpha_dot_rad_s: air.alpha_dot_rad_s,
             p: air.rates_rad_s.x,
             q: air.rates_rad_s.y,
             r: air.rates_rad_s.z,

@@ -22,6 +22,7 @@ use serde::Serialize;
 
 use super::air::Atmosphere;
 use super::earth::{EarthModel, EarthPosition, Geodetic, LocalFrame};
+use super::inputs::ControlSchedule;
 use super::integrate::{ModelStop, ModelStopKind, OdeSystem};
 use super::vehicle::{AirState, Loads, Vehicle};
 use super::wind::Wind;
@@ -62,13 +63,29 @@ pub struct Snapshot {
     pub wind_ned_m_s: Vec3,
 }
 
+/// The most controls a vehicle may have (the control vector is built on the stack inside
+/// the integrator).
+pub const MAX_CONTROLS: usize = 32;
+
+/// Where the controls come from: constant, or a schedule evaluated on one piece of its
+/// breakpoints (see [`ControlSchedule::evaluate`]).
+#[derive(Clone, Copy)]
+enum Controls<'a> {
+    Constant(&'a [f64]),
+    Scheduled {
+        schedule: &'a ControlSchedule,
+        piece_s: f64,
+    },
+}
+
 /// The 6-DOF equations of a vehicle over an Earth model, as an [`OdeSystem`].
 pub struct RigidBodySystem<'a, V: Vehicle + ?Sized> {
     vehicle: &'a V,
     earth: EarthModel,
     atmosphere: &'a Atmosphere,
     wind: Wind,
-    controls: &'a [f64],
+    controls: Controls<'a>,
+    n_controls: usize,
     ground_altitude_m: Option<f64>,
     mass: MassProperties,
     inertia_inv: Matrix3<f64>,
@@ -146,17 +163,57 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
                 got: controls.len(),
             });
         }
+        if n_controls > MAX_CONTROLS {
+            return Err(SetupError::Size {
+                what: "controls (at most 32)",
+                expected: MAX_CONTROLS,
+                got: n_controls,
+            });
+        }
         Ok(RigidBodySystem {
             vehicle,
             earth,
             atmosphere,
             wind,
-            controls,
+            controls: Controls::Constant(controls),
+            n_controls,
             ground_altitude_m,
             mass,
             inertia_inv,
             n_vehicle: vehicle.n_states(),
         })
+    }
+
+    /// The same equations with the controls of `schedule`, each increment on the piece
+    /// that holds at `piece_s` (integrate between the schedule's breakpoints, one piece at a
+    /// time).
+    pub fn with_schedule(
+        vehicle: &'a V,
+        earth: EarthModel,
+        atmosphere: &'a Atmosphere,
+        wind: Wind,
+        schedule: &'a ControlSchedule,
+        piece_s: f64,
+        ground_altitude_m: Option<f64>,
+    ) -> Result<Self, SetupError> {
+        let mut s = Self::new(
+            vehicle,
+            earth,
+            atmosphere,
+            wind,
+            &schedule.base,
+            ground_altitude_m,
+        )?;
+        s.controls = Controls::Scheduled { schedule, piece_s };
+        Ok(s)
+    }
+
+    /// The controls at time `t` into `out` (length: the number of controls).
+    pub fn controls_at(&self, t: f64, out: &mut [f64]) {
+        match self.controls {
+            Controls::Constant(u) => out.copy_from_slice(u),
+            Controls::Scheduled { schedule, piece_s } => schedule.evaluate(t, piece_s, out),
+        }
     }
 
     /// The Earth model.
@@ -269,6 +326,7 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
             alpha_rad: alpha,
             beta_rad: beta,
             rates_rad_s: w,
+            alpha_dot_rad_s: 0.0,
             mach: speed / props.speed_of_sound_m_s,
             qbar_pa: 0.5 * props.density_kg_m3 * speed * speed,
             density_kg_m3: props.density_kg_m3,
@@ -286,6 +344,74 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
         })
     }
 
+    /// The vehicle's loads at the state of `c`, the inertial acceleration of the c.g. and
+    /// ω̇, with α̇ found by fixed-point iteration when the vehicle's aerodynamics use it
+    /// (α̇ = (u ẇ − w u̇)/(u² + w²), Durham eq. 7.9a, from the body-axis derivative of the
+    /// air-relative velocity, d/dt(T_{B,I} v_a) = T_{B,I}(v̇ − ω_E × (v + W)) − ω × v_a,
+    /// which is exact in calm air and in a wind fixed to the Earth; the rate of change of a
+    /// sheared wind along the path is not included). Returns the air state with that α̇.
+    fn loads_and_accelerations(
+        &self,
+        c: &Core,
+        x: &[f64],
+        vehicle_rates: &mut [f64],
+    ) -> Result<(AirState, Loads, Vec3, Vec3), ModelStop> {
+        let mut u_buf = [0.0; MAX_CONTROLS];
+        let u = &mut u_buf[..self.n_controls];
+        self.controls_at(c.air.time_s, u);
+        let r = Vec3::new(x[POS], x[POS + 1], x[POS + 2]);
+        let v = Vec3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
+        let w = c.air.rates_rad_s;
+        let gravitation = self.earth.gravitation(&r);
+        let i = &self.mass.inertia_kg_m2;
+        let h = i * w + self.mass.rotor_momentum_kg_m2_s;
+        let mut air = c.air;
+        let evaluate = |air: &AirState, rates: &mut [f64]| {
+            let loads = self
+                .vehicle
+                .loads(air, u, &x[N_RIGID..], rates)
+                .map_err(|e| stop(ModelStopKind::Vehicle, e.to_string()))?;
+            let accel = gravitation + c.t_bi.transpose() * (loads.force_body_n / self.mass.mass_kg);
+            let wdot = self.inertia_inv * (loads.moment_body_n_m - w.cross(&h));
+            Ok::<_, ModelStop>((loads, accel, wdot))
+        };
+        let (mut loads, mut accel, mut wdot) = evaluate(&air, vehicle_rates)?;
+        if self.vehicle.uses_alpha_dot() {
+            let omega_e = Vec3::new(0.0, 0.0, self.earth.rotation_rate_rad_s());
+            let wind_i = c.t_ei.transpose() * (c.local.ned_from_earth().transpose() * c.wind_ned);
+            let va = air.velocity_air_body_m_s;
+            let denominator = va.x * va.x + va.z * va.z;
+            let alpha_dot = |accel: &Vec3| {
+                let d = c.t_bi * (accel - omega_e.cross(&(v + wind_i))) - w.cross(&va);
+                if denominator > 0.0 {
+                    (va.x * d.z - va.z * d.x) / denominator
+                } else {
+                    0.0
+                }
+            };
+            let mut converged = false;
+            for _ in 0..60 {
+                let next = alpha_dot(&accel);
+                if (next - air.alpha_dot_rad_s).abs() <= 1e-15 * (1.0 + next.abs()) {
+                    converged = true;
+                    break;
+                }
+                air.alpha_dot_rad_s = next;
+                (loads, accel, wdot) = evaluate(&air, vehicle_rates)?;
+            }
+            if !converged {
+                return Err(stop(
+                    ModelStopKind::NotFinite,
+                    format!(
+                        "the rate of change of angle of attack did not converge at t = {} s",
+                        air.time_s
+                    ),
+                ));
+            }
+        }
+        Ok((air, loads, accel, wdot))
+    }
+
     /// Everything derived from the state `x` at time `t` (for output signals).
     pub fn snapshot(&self, t: f64, x: &[f64]) -> Result<Snapshot, ModelStop> {
         let c = self.core(t, x)?;
@@ -293,17 +419,17 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
             .earth
             .position(&c.r_e)
             .map_err(|e| stop(ModelStopKind::Position, e.to_string()))?;
-        let mut scratch = [0.0; 16];
         let nv = self.n_vehicle;
-        let loads = if nv <= scratch.len() {
-            self.vehicle
-                .loads(&c.air, self.controls, &x[N_RIGID..], &mut scratch[..nv])
+        let mut scratch = [0.0; 16];
+        let mut big = Vec::new();
+        let rates = if nv <= scratch.len() {
+            &mut scratch[..nv]
         } else {
-            let mut s = vec![0.0; nv];
-            self.vehicle
-                .loads(&c.air, self.controls, &x[N_RIGID..], &mut s)
-        }
-        .map_err(|e| stop(ModelStopKind::Vehicle, e.to_string()))?;
+            big.resize(nv, 0.0);
+            &mut big[..]
+        };
+        let (air, loads, _, _) = self.loads_and_accelerations(&c, x, rates)?;
+        let c = Core { air, ..c };
         let t_ne = c.local.ned_from_earth();
         let r = Vec3::new(x[POS], x[POS + 1], x[POS + 2]);
         let v = Vec3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
@@ -333,17 +459,8 @@ impl<V: Vehicle + ?Sized> OdeSystem for RigidBodySystem<'_, V> {
     fn derivative(&self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), ModelStop> {
         let c = self.core(t, x)?;
         let (rigid, vehicle_rates) = dx.split_at_mut(N_RIGID);
-        let loads = self
-            .vehicle
-            .loads(&c.air, self.controls, &x[N_RIGID..], vehicle_rates)
-            .map_err(|e| stop(ModelStopKind::Vehicle, e.to_string()))?;
-        let r = Vec3::new(x[POS], x[POS + 1], x[POS + 2]);
-        let w = c.air.rates_rad_s;
-        let accel = self.earth.gravitation(&r)
-            + c.t_bi.transpose() * (loads.force_body_n / self.mass.mass_kg);
-        let i = &self.mass.inertia_kg_m2;
-        let h = i * w + self.mass.rotor_momentum_kg_m2_s;
-        let wdot = self.inertia_inv * (loads.moment_body_n_m - w.cross(&h));
+        let (air, _, accel, wdot) = self.loads_and_accelerations(&c, x, vehicle_rates)?;
+        let w = air.rates_rad_s;
         let q = EulerParameters::new(x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]);
         let qdot = q.rates(&w);
         rigid[POS..POS + 3].copy_from_slice(&x[VEL..VEL + 3]);

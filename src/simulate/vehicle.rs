@@ -25,6 +25,9 @@ pub struct AirState {
     pub beta_rad: f64,
     /// Body rates relative to inertial space (p, q, r) (rad/s).
     pub rates_rad_s: Vec3,
+    /// Rate of change of the angle of attack α̇ (rad/s); 0 unless the vehicle
+    /// [uses it](Vehicle::uses_alpha_dot), when the equations find it by iteration.
+    pub alpha_dot_rad_s: f64,
     /// Mach number V/a.
     pub mach: f64,
     /// Dynamic pressure q̄ = ½ρV² (Pa).
@@ -83,6 +86,11 @@ pub trait Vehicle {
     /// Names of the controls, in the order of the control vector.
     fn control_labels(&self) -> Vec<(String, String)> {
         Vec::new()
+    }
+    /// Whether the loads depend on α̇ (`air.alpha_dot_rad_s`): the equations are then
+    /// implicit and solved by fixed-point iteration. Default: no.
+    fn uses_alpha_dot(&self) -> bool {
+        false
     }
     /// Forces and moments at `air` with controls `controls` and the vehicle's states
     /// `states`; writes the rates of those states into `state_rates`. Must not allocate:

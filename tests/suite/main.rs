@@ -32,6 +32,7 @@ mod properties;
 mod quality;
 mod quality_criteria;
 mod root_locus;
+mod simulate_aircraft;
 mod simulate_cases;
 mod simulate_cli;
 mod simulate_files;

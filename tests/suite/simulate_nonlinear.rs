@@ -104,7 +104,7 @@ fn simulator_flat_earth_equations_agree_with_the_12_state_equations() {
     let m = f16();
     let (x, u) = disturbed_state(&m);
     let e = m.evaluate(&x, &u).unwrap();
-    let v = NonlinearVehicle::new(&m).unwrap();
+    let v = NonlinearVehicle::new(&m);
     let (ic, o) = flat_earth_start(&m, &x).unwrap();
     let sys = RigidBodySystem::new(&v, o.earth, &o.atmosphere, o.wind, &u, None).unwrap();
     let s = sys.initial_state(&ic).unwrap();
@@ -143,7 +143,7 @@ fn simulator_flat_earth_equations_agree_with_the_12_state_equations() {
 fn f16_trim_at_502_ft_s_holds_for_60_s_on_the_flat_earth() {
     let m = f16();
     let t = trim::trim(&m, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
-    let v = NonlinearVehicle::new(&m).unwrap();
+    let v = NonlinearVehicle::new(&m);
     let (ic, mut o) = flat_earth_start(&m, &t.state).unwrap();
     o.duration_s = 60.0;
     o.output_interval_s = 1.0;
