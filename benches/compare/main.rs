@@ -244,6 +244,37 @@ fn step_rows() -> Vec<Row> {
     })]
 }
 
+/// The Stevens & Lewis F-16 (tables, engine lag) trimmed at 502 ft/s, 10,000 ft, flown for
+/// 60 s with fixed-step RK4 at 120 Hz (7200 steps) with the 6-DOF simulator, outputs every
+/// second, vs JSBSim 1.x flying its own F-16 at 120 Hz for 60 s (`FGFDMExec.run`).
+fn simulation_rows() -> Vec<Row> {
+    use phugoid::simulate::nonlinear::{NonlinearVehicle, flat_earth_start};
+    use phugoid::simulate::{Integrator, Rk4Options, simulate};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/f16.toml");
+    let model = phugoid::aircraft::load(&path)
+        .expect("f16 loads")
+        .nonlinear
+        .expect("nonlinear model");
+    let ft = phugoid::units::FOOT;
+    let spec = phugoid::trim::TrimSpec::level(502.0 * ft, 10_000.0 * ft);
+    let trim = phugoid::trim::trim(&model, &spec).expect("trims");
+    let (ic, mut options) = flat_earth_start(&model, &trim.state).expect("start");
+    options.duration_s = 60.0;
+    options.output_interval_s = 1.0;
+    options.ground_altitude_m = None;
+    options.integrator = Integrator::Rk4(Rk4Options {
+        step_s: 1.0 / 120.0,
+        ..Default::default()
+    });
+    let model = Box::leak(Box::new(model));
+    let vehicle = NonlinearVehicle::new(model);
+    vec![row("f16_sim_60s_120hz", move || {
+        let r = simulate(black_box(&vehicle), &ic, &trim.controls, &options).expect("flies");
+        assert_eq!(r.stats.map(|s| s.steps), Some(7200));
+        r.len()
+    })]
+}
+
 fn env_usize(name: &str, default: usize) -> usize {
     std::env::var(name)
         .ok()
@@ -302,13 +333,14 @@ fn main() {
     let batch_s = env_usize("PHUGOID_COMPARE_BATCH_MS", 20) as f64 / 1e3;
     let wall = std::env::var("PHUGOID_COMPARE_CLOCK").is_ok_and(|c| c == "wall");
     // One function per family of rows; add new families here.
-    let families: [fn() -> Vec<Row>; 6] = [
+    let families: [fn() -> Vec<Row>; 7] = [
         eigenvalue_rows,
         eigenvector_rows,
         modes_rows,
         transfer_rows,
         bode_rows,
         step_rows,
+        simulation_rows,
     ];
     for family in families {
         for mut r in family() {

@@ -140,8 +140,41 @@ def rows_step():
     return [("step_a4_1001", "control.step_response", lambda: control.step_response(sys_, T=t))]
 
 
+def rows_simulation():
+    """JSBSim flying its F-16 (the model shipped with the PyPI package) for 60 s at 120 Hz
+    from a trimmed 502 ft/s, 10,000 ft start: 7200 calls of FGFDMExec.run(), the same
+    number of fixed steps as phugoid's RK4 row. JSBSim's default integrators (Adams-
+    Bashforth for the rates, rectangular/trapezoidal for the rest) cost fewer model
+    evaluations per step than RK4's four."""
+    try:
+        import jsbsim
+    except ImportError:
+        return []
+
+    def make():
+        fdm = jsbsim.FGFDMExec(None)
+        fdm.set_debug_level(0)
+        fdm.load_model("f16")
+        fdm.set_dt(1.0 / 120.0)
+        fdm["ic/h-sl-ft"] = 10000.0
+        fdm["ic/u-fps"] = 502.0
+        fdm["ic/gamma-deg"] = 0.0
+        fdm["propulsion/set-running"] = -1
+        fdm.run_ic()
+        fdm["simulation/do_simple_trim"] = 1
+        return fdm
+
+    def fly():
+        fdm = make()
+        for _ in range(7200):
+            fdm.run()
+        return fdm["position/h-sl-ft"]
+
+    return [("f16_sim_60s_120hz", "JSBSim FGFDMExec.run x7200 (incl. load + trim)", fly)]
+
+
 FAMILIES = [rows_eigenvalues, rows_eigenvectors, rows_modes, rows_transfer, rows_bode,
-            rows_step]
+            rows_step, rows_simulation]
 
 
 def measure(work, rounds, batch_s, clock):

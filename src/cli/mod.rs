@@ -167,8 +167,12 @@ enum Command {
         phugoid orbital aircraft/etkin-vehicle.toml --altitude 146000 --engine rocket --format json\n      \
             near the resonance altitude, everything as JSON (docs/output.md)")]
     Orbital(orbital::OrbitalArgs),
-    /// Nonlinear 6-DOF time history of a [rigid_body] vehicle over a flat, spherical or WGS-84 Earth (NESC check cases).
+    /// Nonlinear 6-DOF time history of an aircraft flown from a trim with control inputs, or of a [rigid_body] vehicle (NESC check cases), over a flat, spherical or WGS-84 Earth.
     #[command(after_help = "Examples:\n  \
+        phugoid simulate aircraft/a4-skyhawk.toml --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 60s --dt 1s --no-ground\n      \
+            the A-4 from its reference trim: a 1 deg elevator doublet and the phugoid after it\n  \
+        phugoid simulate aircraft/f16.toml --trim \"--speed 502ft/s --altitude 10000ft\" --integrator rk4 --step 0.008333s --input \"elevator=3211(0.5deg, at=1s, width=0.3s)\" --format csv\n      \
+            the F-16 at 120 Hz fixed-step RK4 with a 3-2-1-1 elevator input, every signal as CSV\n  \
         phugoid simulate aircraft/nesc/sphere.toml --earth wgs84 --format csv > case1.csv\n      \
             NESC case 1: dragless sphere from 30,000 ft, 30 s at 0.1 s, NESC column names\n  \
         phugoid simulate aircraft/nesc/brick.toml --earth wgs84 --signals eulerAngle_deg_Roll\n      \

@@ -1,6 +1,8 @@
-//! `phugoid simulate`: nonlinear 6-DOF time history of a `[rigid_body]` vehicle over a flat,
-//! spherical or WGS-84 Earth. Parses the options, builds the library's
-//! [`SimulationOptions`] and initial condition, calls [`simulate::simulate`] and renders.
+//! `phugoid simulate`: nonlinear 6-DOF time history of a `[rigid_body]` vehicle, or of an
+//! aircraft's nonlinear (or derivative) model flown from a trim with control inputs, over a
+//! flat, spherical or WGS-84 Earth. Parses the options, builds the library's
+//! [`SimulationOptions`], initial condition and control schedule, calls
+//! [`simulate::simulate_inputs`] and renders.
 
 use std::path::PathBuf;
 
@@ -47,8 +49,22 @@ pub enum RateFrameArg {
 
 #[derive(Args)]
 pub struct SimulateArgs {
-    /// Vehicle file with a [rigid_body] section, e.g. aircraft/nesc/sphere.toml.
+    /// Vehicle file: a [rigid_body] vehicle (aircraft/nesc/sphere.toml) or an aircraft with
+    /// a nonlinear or derivative model (aircraft/f16.toml, aircraft/a4-skyhawk.toml), flown
+    /// from a trim.
     pub file: PathBuf,
+    #[command(flatten)]
+    pub trim: super::TrimOption,
+    /// Control input added to the trim controls: CONTROL=SHAPE(AMPLITUDE, at=T, width=W),
+    /// SHAPE step, pulse, doublet, 3211 (3-2-1-1 multistep, unit width W) or ramp (with
+    /// duration=D instead of width); `at` defaults to 0 s; a bare angle is in degrees.
+    /// Repeatable, e.g. --input "elevator=doublet(2deg, at=1s, width=0.5s)".
+    #[arg(long, value_name = "CONTROL=SHAPE(...)", allow_hyphen_values = true)]
+    pub input: Vec<String>,
+    /// Control increments from a CSV file: a time_s column and one column per control
+    /// (elevator_deg, elevator_rad, throttle, ...), linearly interpolated, added to the trim.
+    #[arg(long, value_name = "FILE.csv")]
+    pub input_file: Option<PathBuf>,
     /// Earth model.
     #[arg(long, value_enum, default_value = "flat")]
     pub earth: EarthArg,
@@ -182,17 +198,129 @@ fn ned(text: &str, what: &str, units: UnitSystem, per_altitude: bool) -> Result<
 }
 
 pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
-    let ac = super::load_aircraft(&args.file, &[])?;
+    let (ac, request) = args.trim.load(&args.file)?;
+    if ac.rigid_body.is_none() && ac.nonlinear.is_some() {
+        return run_aircraft(args, &ac, request);
+    }
     let Some(rb) = &ac.rigid_body else {
         return Err(Failure::input(format!(
-            "{}: no [rigid_body] section; `phugoid simulate` flies [rigid_body] vehicles \
-             (docs/aircraft-format.md)",
+            "{}: nothing to fly: `phugoid simulate` flies a [rigid_body] vehicle or an \
+             aircraft with a [nonlinear] or derivative model (docs/aircraft-format.md)",
             args.file.display()
         )));
     };
+    if request.is_some() || !args.input.is_empty() || args.input_file.is_some() {
+        return Err(Failure::input(
+            "--trim, --input and --input-file apply to aircraft (a nonlinear or derivative \
+             model); a [rigid_body] vehicle starts from its [rigid_body.initial] state",
+        ));
+    }
     let file_units = ac.units;
-    let units = args.units.unwrap_or(file_units);
     let mut ic = rb.initial.clone().unwrap_or_default();
+    initial_overrides(args, &mut ic, file_units)?;
+    let options = run_options(args, file_units, None)?;
+    // Every refusal (bad values, too many points, an initial state outside the atmosphere or
+    // below the ground) is about the input.
+    let response = simulate::simulate(&rb.vehicle, &ic, &[], &options)
+        .map_err(|e: SimulateError| Failure::input(e))?;
+    let outputs: Vec<&str> = response.outputs.iter().map(|c| c.name.as_str()).collect();
+    render(args, &ac.name, &options, &response, &outputs)
+}
+
+/// Fly an aircraft's nonlinear model from a trim (`--trim`, else level flight at the file's
+/// reference), with the `--input` and `--input-file` increments on the trim controls.
+fn run_aircraft(
+    args: &SimulateArgs,
+    ac: &phugoid::aircraft::Aircraft,
+    request: Option<phugoid::flight_condition::TrimRequest>,
+) -> Result<String, Failure> {
+    use phugoid::simulate::input_spec::{self, ControlName};
+    use phugoid::simulate::nonlinear::{NonlinearVehicle, flat_earth_start};
+    let file_units = ac.units;
+    let request = request.unwrap_or_default();
+    let (model, spec) = phugoid::flight_condition::single_condition(ac, &request)
+        .map_err(super::condition_failure)?;
+    let trim = phugoid::trim::trim(&model, &spec).map_err(Failure::of)?;
+    let names: Vec<ControlName> = model
+        .controls
+        .iter()
+        .map(|c| ControlName {
+            name: c.name.clone(),
+            dimension: match c.kind {
+                phugoid::effector::ControlKind::Angle => Dimension::Angle,
+                phugoid::effector::ControlKind::Fraction => Dimension::Dimensionless,
+                phugoid::effector::ControlKind::Force => Dimension::Force,
+            },
+        })
+        .collect();
+    let mut schedule = simulate::ControlSchedule::constant(&trim.controls);
+    for text in &args.input {
+        schedule.signals.push(
+            input_spec::parse_input(text, &names, file_units)
+                .map_err(|e| Failure::input(format!("--input {e}")))?,
+        );
+    }
+    if let Some(path) = &args.input_file {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+        schedule.signals.extend(
+            input_spec::parse_input_table(&text, &names, file_units)
+                .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?,
+        );
+    }
+    let (mut ic, flat) = flat_earth_start(&model, &trim.state).map_err(Failure::analysis)?;
+    initial_overrides(args, &mut ic, file_units)?;
+    let options = run_options(args, file_units, Some(flat))?;
+    let units = options.units;
+    eprintln!(
+        "note: trimmed at V = {}, h = {}, alpha = {} deg; controls {}",
+        fmt_si(trim.airspeed_m_s, Dimension::Speed, units),
+        fmt_si(trim.state[phugoid::dynamics::ALT], Dimension::Length, units),
+        phugoid::units::format_number(trim.alpha_rad.to_degrees()),
+        model
+            .controls
+            .iter()
+            .zip(&trim.controls)
+            .map(|(c, v)| match c.kind {
+                phugoid::effector::ControlKind::Angle => {
+                    format!(
+                        "{} {} deg",
+                        c.name,
+                        phugoid::units::format_number(v.to_degrees())
+                    )
+                }
+                _ => format!("{} {}", c.name, phugoid::units::format_number(*v)),
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let vehicle = NonlinearVehicle::new(&model);
+    let response = simulate::simulate_inputs(&vehicle, &ic, &schedule, &options)
+        .map_err(|e: SimulateError| Failure::input(e))?;
+    let outputs: Vec<&str> = response
+        .outputs
+        .iter()
+        .chain(&response.inputs)
+        .map(|c| c.name.as_str())
+        .collect();
+    render(args, &ac.name, &options, &response, &outputs)
+}
+
+/// `value` (SI) in the output units, with the unit symbol.
+fn fmt_si(value: f64, dim: Dimension, units: UnitSystem) -> String {
+    format!(
+        "{} {}",
+        phugoid::units::format_number(units.value_from_si(value, dim)),
+        units.symbol(dim)
+    )
+}
+
+/// The initial-condition flags (`--latitude`, `--altitude`, `--euler`, …) applied to `ic`.
+fn initial_overrides(
+    args: &SimulateArgs,
+    ic: &mut phugoid::simulate::InitialCondition,
+    file_units: UnitSystem,
+) -> Result<(), Failure> {
     if let Some(t) = &args.latitude {
         ic.latitude_rad = value(t, "--latitude", Dimension::Angle, file_units)?;
         if ic.latitude_rad.abs() > std::f64::consts::FRAC_PI_2 {
@@ -221,6 +349,17 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             RateFrameArg::Earth => RateFrame::Earth,
         };
     }
+    Ok(())
+}
+
+/// The run's options from the flags; `base`: an aircraft's own (its gravity on the flat
+/// Earth and its atmosphere).
+fn run_options(
+    args: &SimulateArgs,
+    file_units: UnitSystem,
+    base: Option<SimulationOptions>,
+) -> Result<SimulationOptions, Failure> {
+    let units = args.units.unwrap_or(file_units);
     let wind = Wind {
         base_ned_m_s: match &args.wind {
             Some(t) => ned(t, "--wind", file_units, false)?,
@@ -249,11 +388,13 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             })
         }
     };
-    let options = SimulationOptions {
-        earth: match args.earth {
-            EarthArg::Flat => EarthModel::Flat(Flat::default()),
-            EarthArg::Sphere => EarthModel::Sphere(Sphere::default()),
-            EarthArg::Wgs84 => EarthModel::Wgs84(Ellipsoid::WGS84),
+    let base = base.unwrap_or_default();
+    Ok(SimulationOptions {
+        earth: match (args.earth, base.earth) {
+            (EarthArg::Flat, EarthModel::Flat(f)) => EarthModel::Flat(f),
+            (EarthArg::Flat, _) => EarthModel::Flat(Flat::default()),
+            (EarthArg::Sphere, _) => EarthModel::Sphere(Sphere::default()),
+            (EarthArg::Wgs84, _) => EarthModel::Wgs84(Ellipsoid::WGS84),
         },
         wind,
         integrator,
@@ -270,14 +411,21 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             )?)
         },
         units,
-        ..Default::default()
-    };
-    // Every refusal (bad values, too many points, an initial state outside the atmosphere or
-    // below the ground) is about the input.
-    let response = simulate::simulate(&rb.vehicle, &ic, &[], &options)
-        .map_err(|e: SimulateError| Failure::input(e))?;
+        ..base
+    })
+}
+
+/// The run rendered as `--format` asks: `outputs` are the signals shown when `--signals`
+/// is not given. A run that stopped early prints what it computed and fails (exit 1).
+fn render(
+    args: &SimulateArgs,
+    name: &str,
+    options: &SimulationOptions,
+    response: &simulate::TimeResponse,
+    outputs: &[&str],
+) -> Result<String, Failure> {
     let names: Vec<&str> = if args.signals.is_empty() {
-        response.outputs.iter().map(|c| c.name.as_str()).collect()
+        outputs.to_vec()
     } else {
         args.signals.iter().map(|s| s.trim()).collect()
     };
@@ -291,23 +439,33 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
     }
     let out = match args.format {
         Format::Csv => {
-            report::render_csv(&history_table(&response, &channels)).map_err(Failure::analysis)?
+            report::render_csv(&history_table(response, &channels)).map_err(Failure::analysis)?
         }
-        Format::Json => report::render_json(&SimulateJson::new(&ac.name, &response, &channels))
+        Format::Json => report::render_json(&SimulateJson::new(name, response, &channels))
             .map_err(Failure::analysis)?,
         Format::Table => {
-            let mut run = run_table(&response);
+            let mut run = run_table(response);
             run.title = format!(
                 "{}: {} Earth, {}",
-                ac.name,
+                name,
                 options.earth.name(),
                 match args.integrator {
                     IntegratorArg::Rk4 => "RK4",
                     IntegratorArg::Dopri5 => "Dormand-Prince 5(4)",
                 }
             );
-            report::render_tables(&[run, summary_table(&response, &channels)])
+            report::render_tables(&[run, summary_table(response, &channels)])
         }
     };
+    if !response.termination.reached_end() {
+        let stats = response.stats.unwrap_or_default();
+        return Err(Failure::analysis(format!(
+            "the run stopped at t = {} s of {} s: {}",
+            stats.final_time_s,
+            options.duration_s,
+            response.termination.describe()
+        ))
+        .with_partial(out));
+    }
     Ok(out)
 }

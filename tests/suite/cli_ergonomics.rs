@@ -180,24 +180,27 @@ fn examples(help: &str) -> Vec<Vec<String>> {
         .map(str::trim)
         .filter(|l| l.starts_with("phugoid "))
         .filter(|l| !l.contains(['>', '|', '&', '~', '$']))
-        .map(|l| {
-            // Quoted words ("--speed 502ft/s --bank 60deg") stay one argument.
-            let mut words = Vec::new();
-            let mut rest = l.trim_start_matches("phugoid ").trim();
-            while !rest.is_empty() {
-                if let Some(r) = rest.strip_prefix('"') {
-                    let end = r.find('"').unwrap_or(r.len());
-                    words.push(r[..end].to_string());
-                    rest = r[(end + 1).min(r.len())..].trim_start();
-                } else {
-                    let end = rest.find(' ').unwrap_or(rest.len());
-                    words.push(rest[..end].to_string());
-                    rest = rest[end..].trim_start();
-                }
-            }
-            words
-        })
+        .map(|l| words(l.trim_start_matches("phugoid ")))
         .collect()
+}
+
+/// The arguments of an example line: quoted words ("--speed 502ft/s --bank 60deg") stay one
+/// argument.
+pub fn words(line: &str) -> Vec<String> {
+    let mut words = Vec::new();
+    let mut rest = line.trim();
+    while !rest.is_empty() {
+        if let Some(r) = rest.strip_prefix('"') {
+            let end = r.find('"').unwrap_or(r.len());
+            words.push(r[..end].to_string());
+            rest = r[(end + 1).min(r.len())..].trim_start();
+        } else {
+            let end = rest.find(' ').unwrap_or(rest.len());
+            words.push(rest[..end].to_string());
+            rest = rest[end..].trim_start();
+        }
+    }
+    words
 }
 
 /// Every example in every `--help` runs and prints data (issue #12: an example that fails

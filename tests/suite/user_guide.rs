@@ -61,7 +61,9 @@ fn every_console_example_prints_what_the_guide_shows() {
         "the guide should have runnable examples"
     );
     for (cmd, expected) in runnable {
-        let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
+        // Quoted words ("elevator=doublet(1deg, at=1s, width=0.5s)") stay one argument.
+        let words = crate::cli_ergonomics::words(cmd);
+        let args: Vec<&str> = words.iter().skip(1).map(String::as_str).collect();
         let out = Command::cargo_bin("phugoid")
             .unwrap()
             .current_dir(repo_path(""))
