@@ -16,6 +16,8 @@ use crate::kinematics::Euler321;
 /// A [`NonlinearModel`] flown by the 6-DOF simulator.
 pub struct NonlinearVehicle<'a> {
     model: &'a NonlinearModel,
+    /// Whether the aerodynamics use α̇ (asked once: the build-up's answer walks its terms).
+    alpha_dot: bool,
 }
 
 /// The model cannot be flown by the simulator.
@@ -35,7 +37,10 @@ impl<'a> NonlinearVehicle<'a> {
     /// Wrap a model (aerodynamics that use α̇, such as Durham's derivative models, make the
     /// equations implicit; the simulator iterates them).
     pub fn new(model: &'a NonlinearModel) -> Self {
-        NonlinearVehicle { model }
+        NonlinearVehicle {
+            model,
+            alpha_dot: model.aero.uses_alpha_dot(),
+        }
     }
 }
 
@@ -75,7 +80,7 @@ impl Vehicle for NonlinearVehicle<'_> {
     }
 
     fn uses_alpha_dot(&self) -> bool {
-        self.model.aero.uses_alpha_dot()
+        self.alpha_dot
     }
 
     fn loads(
