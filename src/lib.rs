@@ -22,7 +22,9 @@
 //!    dynamic inversion, Durham §13.2, over the control laws);
 //! 8. [`flight_condition`]: a file and a flight condition to the linear models the
 //!    analyses read — what the command line calls;
-//! 9. presentation: [`report`] (every table, CSV and JSON) and [`plot`] (SVG).
+//! 9. [`sweep`]: many conditions (envelopes, tables of cases, Monte Carlo), in parallel and
+//!    in a deterministic order;
+//! 10. presentation: [`report`] (every table, CSV and JSON) and [`plot`] (SVG).
 //!
 //! The command-line front end (`src/cli`, in the binary) maps arguments to library calls
 //! and renders their results; the library never sees the command line (no argument-parser
@@ -62,6 +64,7 @@ pub mod report;
 pub mod simulate;
 pub mod state_space;
 pub mod suggest;
+pub mod sweep;
 pub mod tables;
 pub mod transfer;
 pub mod trim;

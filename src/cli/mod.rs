@@ -34,6 +34,7 @@ mod orbital;
 mod output;
 mod root_locus;
 mod simulate;
+mod sweep;
 mod transfer;
 mod trim;
 
@@ -224,6 +225,25 @@ enum Command {
         phugoid inversion aircraft/m2-f2.toml --controlled p,r --bandwidth p=2,r=1 --format csv\n      \
             every matrix entry; add --write-law inv.toml to save the law for modes --law inv.toml")]
     Inversion(inversion::InversionArgs),
+    /// Batch analysis: the product of --over axes (trim quantities, file keys), a table of --cases or Monte Carlo --samples, one row per condition (trim, modes, flying-qualities Levels), streamed in a fixed order, in parallel.
+    #[command(after_help = "Examples:\n  \
+        phugoid sweep aircraft/f16.toml --over altitude=0,10000ft --over speed=300..600ft/s:100ft/s\n      \
+            8 trims of the F-16, short period, phugoid, Dutch roll, roll and spiral of each\n  \
+        phugoid sweep aircraft/f16.toml --over nonlinear.x_cg_cbar=0.30,0.35 --over speed=400,500ft/s --analysis trim,modes,flying-qualities --class IV --phase CO --format csv\n      \
+            c.g. x speed, with the MIL-F-8785C Level of every criterion (level_*) and overall\n  \
+        phugoid sweep aircraft/f16.toml --over \"speed=130..900ft/s:10ft/s\" --jobs 2 --format jsonl\n      \
+            78 conditions as JSON Lines, streamed (rows do not depend on --jobs)\n  \
+        phugoid sweep aircraft/f16.toml --over speed=300..600ft/s:50ft/s --format csv --shard 2/4\n      \
+            the second of 4 slices; `phugoid merge` joins the slices into the single-process output\n  \
+        phugoid sweep aircraft/a4-skyhawk.toml --samples 200 --seed 7 --vary \"derivatives.Cm_alpha=normal(1,0.1)*\" --vary \"mass.weight=uniform(-5%,+5%)\" --summary\n      \
+            Monte Carlo: quantiles of every output over 200 reproducible dispersions")]
+    Sweep(sweep::SweepArgs),
+    /// Join the shards of a `phugoid sweep --shard K/N` into the single-process output, checking that none is missing, repeated or of another sweep.
+    #[command(after_help = "Examples:\n  \
+        phugoid merge part-1.csv part-2.csv part-3.csv part-4.csv > sweep.csv\n      \
+            the rows of 4 shards (`phugoid sweep ... --format csv --shard K/4 > part-K.csv`) in order, the header once;\n      \
+            the result is byte for byte the output of the sweep run as one process")]
+    Merge(sweep::MergeArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -325,8 +345,17 @@ const NOT_CONDITIONS: [&str; 5] = ["format", "units", "linearize", "modes", "ful
 impl TrimOption {
     /// The aircraft, with the `--set` overrides given inside `--trim`, and the trim request.
     pub fn load(&self, file: &std::path::Path) -> Result<(Aircraft, Option<TrimRequest>), Failure> {
-        let Some(text) = &self.trim else {
+        let Some(flags) = self.flags(file)? else {
             return Ok((load_aircraft(file, &[])?, None));
+        };
+        let aircraft = load_aircraft(file, &trim::overrides(&flags.set)?)?;
+        Ok((aircraft, Some(flags.request())))
+    }
+
+    /// The flags of `phugoid trim` given in `--trim`, if any.
+    pub fn flags(&self, file: &std::path::Path) -> Result<Option<TrimArgs>, Failure> {
+        let Some(text) = &self.trim else {
+            return Ok(None);
         };
         let words = std::iter::once("--trim".to_string())
             .chain(std::iter::once(file.display().to_string()))
@@ -345,8 +374,7 @@ impl TrimOption {
         }
         let flags = TrimFlags::from_arg_matches(&matches)
             .map_err(|e| Failure::input(format!("--trim \"{text}\": {e}")))?;
-        let aircraft = load_aircraft(file, &trim::overrides(&flags.args.set)?)?;
-        Ok((aircraft, Some(flags.args.request())))
+        Ok(Some(flags.args))
     }
 }
 
@@ -463,6 +491,18 @@ pub fn run() -> i32 {
                 Err(f)
             }
         },
+        Command::Sweep(args) => match sweep::run(&args, cli.output_file.as_deref()) {
+            Ok(Some(data)) => Ok(data),
+            Ok(None) => {
+                streamed = true;
+                Ok(String::new())
+            }
+            Err(f) => Err(f),
+        },
+        Command::Merge(args) => {
+            streamed = true;
+            sweep::merge(&args, cli.output_file.as_deref()).map(|()| String::new())
+        }
         Command::Linearize(args) => linearize::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
@@ -585,6 +625,38 @@ pub fn with_feedback(
     mut prepared: PreparedModels,
     units: UnitSystem,
 ) -> Result<PreparedModels, Failure> {
+    let sequence = law_sequence(laws, file)?;
+    if sequence.is_empty() {
+        return Ok(prepared);
+    }
+    let ctx = phugoid::transfer::output_context(
+        aircraft,
+        units,
+        prepared
+            .airspeed_m_s
+            .map(|v| units.value_from_si(v, phugoid::units::Dimension::Speed)),
+        None,
+    );
+    for (label, law) in &sequence {
+        let label = if label.is_empty() {
+            String::new()
+        } else {
+            format!("{label}: ")
+        };
+        prepared.models = phugoid::control::close_loops(&prepared.models, law, &ctx)
+            .map_err(|e| Failure::input(format!("{label}{e}")))?;
+        prepared.actuators.extend(law.actuators.iter().cloned());
+        eprintln!("note: {label}{law}");
+    }
+    Ok(prepared)
+}
+
+/// The laws of `laws` (`--law`, then the inline `--feedback` and `--actuator` as one more
+/// law), in order, each with a label for messages (empty for the inline law).
+pub fn law_sequence(
+    laws: &LawArgs,
+    file: &std::path::Path,
+) -> Result<Vec<(String, phugoid::control::Law)>, Failure> {
     use phugoid::control;
     let mut sequence: Vec<(String, control::Law)> = Vec::new();
     for spec in &laws.law {
@@ -613,29 +685,7 @@ pub fn with_feedback(
     if !inline.is_empty() {
         sequence.push((String::new(), inline));
     }
-    if sequence.is_empty() {
-        return Ok(prepared);
-    }
-    let ctx = phugoid::transfer::output_context(
-        aircraft,
-        units,
-        prepared
-            .airspeed_m_s
-            .map(|v| units.value_from_si(v, phugoid::units::Dimension::Speed)),
-        None,
-    );
-    for (label, law) in &sequence {
-        let label = if label.is_empty() {
-            String::new()
-        } else {
-            format!("{label}: ")
-        };
-        prepared.models = control::close_loops(&prepared.models, law, &ctx)
-            .map_err(|e| Failure::input(format!("{label}{e}")))?;
-        prepared.actuators.extend(law.actuators.iter().cloned());
-        eprintln!("note: {label}{law}");
-    }
-    Ok(prepared)
+    Ok(sequence)
 }
 
 /// The laws `--law SPEC` names: a law of the aircraft file, every law of a law file, or

@@ -299,32 +299,7 @@ pub fn prepare_models(
         _ => None,
     };
     let prepared = match (trim, &aircraft.model) {
-        (Some((model, spec)), _) => {
-            let (trim, mut models) = trim_and_linearize(&model, &spec, units)?;
-            notes.extend(trim.notes.iter().cloned().map(Note::Trim));
-            if let [full] = models.as_mut_slice() {
-                let (reduced, removed) = without_ignorable_states(full);
-                if !removed.is_empty() {
-                    notes.push(Note::IgnorableStatesRemoved(removed));
-                    *full = reduced;
-                }
-            }
-            notes.push(Note::Trimmed {
-                airspeed_m_s: trim.airspeed_m_s,
-                altitude_m: trim.altitude_m,
-                gamma_rad: trim.gamma_rad,
-                bank_rad: trim.bank_rad,
-                alpha_rad: trim.alpha_rad,
-                coupled: models.len() == 1,
-            });
-            PreparedModels {
-                models,
-                notes,
-                airspeed_m_s: Some(trim.airspeed_m_s),
-                trim: Some(trim),
-                actuators: Vec::new(),
-            }
-        }
+        (Some((model, spec)), _) => return prepare_trimmed(&model, &spec, units, None),
         (None, Model::StateSpace(models)) => {
             if opts.axes != Axes::Stability
                 || opts.form != Form::Dimensional
@@ -385,6 +360,48 @@ pub fn prepare_models(
     if prepared.models.is_empty() {
         return Err(ConditionError::NoModel(aircraft.name.clone()));
     }
+    finite(prepared)
+}
+
+/// The linear models of one trim condition of a nonlinear model, in `units`: trimmed
+/// (starting from `start`'s free variables when given, as a sweep continues from its
+/// neighbour) and linearized numerically — the longitudinal and lateral blocks, or the full
+/// model (without the states nothing depends on) when a turn or pull-up couples them.
+pub fn prepare_trimmed(
+    model: &NonlinearModel,
+    spec: &TrimSpec,
+    units: UnitSystem,
+    start: Option<&Trim>,
+) -> Result<PreparedModels, ConditionError> {
+    let mut notes = Vec::new();
+    let (trim, mut models) = trim_and_linearize(model, spec, units, start)?;
+    notes.extend(trim.notes.iter().cloned().map(Note::Trim));
+    if let [full] = models.as_mut_slice() {
+        let (reduced, removed) = without_ignorable_states(full);
+        if !removed.is_empty() {
+            notes.push(Note::IgnorableStatesRemoved(removed));
+            *full = reduced;
+        }
+    }
+    notes.push(Note::Trimmed {
+        airspeed_m_s: trim.airspeed_m_s,
+        altitude_m: trim.altitude_m,
+        gamma_rad: trim.gamma_rad,
+        bank_rad: trim.bank_rad,
+        alpha_rad: trim.alpha_rad,
+        coupled: models.len() == 1,
+    });
+    finite(PreparedModels {
+        models,
+        notes,
+        airspeed_m_s: Some(trim.airspeed_m_s),
+        trim: Some(trim),
+        actuators: Vec::new(),
+    })
+}
+
+/// The models, refused when an entry is NaN or infinite.
+fn finite(prepared: PreparedModels) -> Result<PreparedModels, ConditionError> {
     for m in &prepared.models {
         for (matrix, values) in [("A", &m.a), ("B", &m.b)] {
             if values.iter().any(|x| !x.is_finite()) {
@@ -425,8 +442,9 @@ fn trim_and_linearize(
     model: &NonlinearModel,
     spec: &TrimSpec,
     units: UnitSystem,
+    start: Option<&Trim>,
 ) -> Result<(Trim, Vec<StateSpace>), ConditionError> {
-    let trim = crate::trim::trim(model, spec)?;
+    let trim = crate::trim::trim_limited(model, spec, start)?;
     let lin = crate::trim::linearize::trim_models(
         model,
         &trim,

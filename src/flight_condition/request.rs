@@ -74,6 +74,13 @@ impl TrimRequest {
         &self,
         aircraft: &Aircraft,
     ) -> Result<(NonlinearModel, Vec<TrimSpec>), ConditionError> {
+        let model = self.model(aircraft)?;
+        let specs = self.specs(&model, aircraft.units)?;
+        Ok((model, specs))
+    }
+
+    /// The aircraft's nonlinear model with the engines out applied.
+    pub fn model(&self, aircraft: &Aircraft) -> Result<NonlinearModel, ConditionError> {
         let Some(mut model) = aircraft.nonlinear.clone() else {
             return Err(ConditionError::NotTrimmable(aircraft.name.clone()));
         };
@@ -89,7 +96,16 @@ impl TrimRequest {
                 }
             }
         }
-        let fu = aircraft.units;
+        Ok(model)
+    }
+
+    /// One [`TrimSpec`] per condition of the request (altitudes outer, speeds inner) for
+    /// `model` (from [`TrimRequest::model`]), bare numbers in the unit system `fu`.
+    pub fn specs(
+        &self,
+        model: &NonlinearModel,
+        fu: crate::units::UnitSystem,
+    ) -> Result<Vec<TrimSpec>, ConditionError> {
         let values = |v: &ValueList, what: &'static str, d: Dimension| {
             v.to_si(d, fu)
                 .map_err(|source| ConditionError::Values { what, source })
@@ -236,7 +252,7 @@ impl TrimRequest {
                 specs.push(s);
             }
         }
-        Ok((model, specs))
+        Ok(specs)
     }
 }
 

@@ -324,5 +324,6 @@ pub mod orbital;
 pub mod quality;
 pub mod root_locus;
 pub mod simulate;
+pub mod sweep;
 pub mod transfer;
 pub mod trim;

@@ -88,6 +88,58 @@ pub fn quantities(t: &Trim, model: &NonlinearModel, units: UnitSystem) -> Vec<(S
     q
 }
 
+/// The names of [`quantities`] for a model, without a trim (the columns of a sweep are
+/// known before its first row).
+pub fn quantity_names(model: &NonlinearModel, units: UnitSystem) -> Vec<String> {
+    let len = units.symbol(Dimension::Length).replace('/', "_");
+    let spd = units.symbol(Dimension::Speed).replace('/', "_");
+    let force = units.symbol(Dimension::Force);
+    let (power_unit, qbar_unit) = match units {
+        UnitSystem::Si => ("w", "pa"),
+        UnitSystem::Imperial => ("ft_lbf_s", "lbf_ft2"),
+    };
+    let mut q: Vec<String> = vec![
+        format!("airspeed_{spd}"),
+        "mach".into(),
+        format!("altitude_{len}"),
+    ];
+    q.extend(
+        [
+            "alpha_deg",
+            "beta_deg",
+            "gamma_deg",
+            "phi_deg",
+            "theta_deg",
+            "turn_rate_deg_s",
+            "p_deg_s",
+            "q_deg_s",
+            "r_deg_s",
+        ]
+        .map(String::from),
+    );
+    for c in &model.controls {
+        q.push(match c.kind {
+            ControlKind::Angle => format!("{}_deg", c.name),
+            ControlKind::Fraction => c.name.clone(),
+            ControlKind::Force => format!("{}_{force}", c.name),
+        });
+    }
+    for (name, unit) in model.state_labels().iter().skip(crate::dynamics::N_RIGID) {
+        q.push(format!("{name}_{unit}"));
+    }
+    q.extend(
+        ["load_factor", "cl", "cd", "lift_to_drag"]
+            .map(String::from)
+            .into_iter()
+            .chain([
+                format!("thrust_{force}"),
+                format!("power_{power_unit}"),
+                format!("qbar_{qbar_unit}"),
+            ]),
+    );
+    q
+}
+
 /// One trim as a table of quantity, value, unit.
 pub fn trim_table(t: &Trim, model: &NonlinearModel, units: UnitSystem) -> DataTable {
     let mut table = DataTable::new(

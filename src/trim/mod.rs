@@ -360,8 +360,9 @@ pub fn trim(model: &NonlinearModel, spec: &TrimSpec) -> Result<Trim, TrimError> 
 }
 
 /// Trim with the bank limit of [`TrimSpec::bank_limit_rad`] applied: the zero-sideslip trim,
-/// or, if it banks beyond the limit, the trim at the limit with β free.
-fn trim_limited(
+/// or, if it banks beyond the limit, the trim at the limit with β free; starting from
+/// `start`'s free variables when given (continuation, as in [`sweep`]).
+pub fn trim_limited(
     model: &NonlinearModel,
     spec: &TrimSpec,
     start: Option<&Trim>,

@@ -38,6 +38,7 @@ mod simulate_files;
 mod simulate_nesc;
 mod simulate_nonlinear;
 mod state_space_outputs;
+mod sweep;
 mod test_strength;
 mod textbook_keys;
 mod transfer;
