@@ -110,9 +110,10 @@ pub struct MergeArgs {
 fn analyses(args: &SweepArgs) -> Result<Analyses, Failure> {
     let mut modes = false;
     let mut quality = false;
+    let mut trim = false;
     for a in &args.analysis {
         match a.trim() {
-            "trim" => {}
+            "trim" => trim = true,
             "modes" => modes = true,
             "flying-qualities" | "flying_qualities" => quality = true,
             other => {
@@ -152,7 +153,11 @@ fn analyses(args: &SweepArgs) -> Result<Analyses, Failure> {
     } else {
         None
     };
-    Ok(Analyses { modes, quality })
+    Ok(Analyses {
+        trim,
+        modes,
+        quality,
+    })
 }
 
 /// The shard to run: `--shard`, else Slurm's array variables, else the whole sweep.

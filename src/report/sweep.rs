@@ -78,14 +78,17 @@ pub fn axis_column(key: &AxisKey, units: UnitSystem) -> String {
     }
 }
 
-/// An axis value (SI for trim keys) in the column's unit.
+/// An axis value (SI for trim keys) in the column's unit, rounded to 12 significant
+/// digits so that a typed `440ft/s` shows as 440 (not 439.99999999999994 after the round
+/// trip through m/s).
 fn axis_value(key: &AxisKey, v: f64, units: UnitSystem) -> f64 {
+    let tidy = |x: f64| format!("{x:.11e}").parse().unwrap_or(x);
     match key {
         AxisKey::File(_) => v,
         AxisKey::Trim(k) => match k.dimension() {
             Dimension::Dimensionless => v,
-            Dimension::Angle | Dimension::AngularRate => v.to_degrees(),
-            d => units.value_from_si(v, d),
+            Dimension::Angle | Dimension::AngularRate => tidy(v.to_degrees()),
+            d => tidy(units.value_from_si(v, d)),
         },
     }
 }
@@ -139,7 +142,10 @@ impl Layout {
         columns.extend(keys.iter().map(|k| axis_column(k, units)));
         columns.extend(sweep.vary().iter().map(|v| v.key.clone()));
         columns.extend(["status".to_string(), "message".to_string()]);
-        let trim = match (sweep.trims(), sweep.reference_model()) {
+        let trim = match (
+            sweep.analyses().trim && sweep.trims(),
+            sweep.reference_model(),
+        ) {
             (true, Some(m)) => Some(super::trim::quantity_names(m, units)),
             _ => None,
         };

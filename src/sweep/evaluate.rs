@@ -23,6 +23,8 @@ const CACHED_AIRCRAFT: usize = 256;
 /// What to compute at each condition besides the trim.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analyses {
+    /// Report the trim (its values as columns); conditions are trimmed when needed either way.
+    pub trim: bool,
     /// The modal analysis of each linear model.
     pub modes: bool,
     /// MIL-F-8785C flying qualities for this mission (the airspeed is the condition's).
