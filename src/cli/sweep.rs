@@ -190,17 +190,15 @@ fn shard(args: &SweepArgs) -> Result<Option<Shard>, Failure> {
     }
 }
 
+/// The base trim condition (`--trim`) and the file overrides every condition has.
+type Base = (
+    Option<phugoid::flight_condition::TrimRequest>,
+    Vec<(String, String)>,
+);
+
 /// The base condition's flags and the sweep's base overrides (`--trim "… --set …"` and
 /// `--set`).
-fn base(
-    args: &SweepArgs,
-) -> Result<
-    (
-        Option<phugoid::flight_condition::TrimRequest>,
-        Vec<(String, String)>,
-    ),
-    Failure,
-> {
+fn base(args: &SweepArgs) -> Result<Base, Failure> {
     let flags = args.trim.flags(&args.file)?;
     let mut overrides = Vec::new();
     if let Some(f) = &flags {

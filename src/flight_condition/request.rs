@@ -212,7 +212,7 @@ impl TrimRequest {
                 .push((role_control(ControlRole::Thrust)?, t));
         }
         for (name, text) in &self.fix {
-            let var = variable(&model, name.trim())?;
+            let var = variable(model, name.trim())?;
             let dimension = match var {
                 Variable::Airspeed => Dimension::Speed,
                 Variable::Control(i) if model.controls[i].kind != ControlKind::Angle => {
@@ -231,15 +231,15 @@ impl TrimRequest {
             match name.trim() {
                 // The flight-path angle is a constraint, not a variable: freeing it drops it.
                 "gamma" => base.gamma_rad = None,
-                name => base.overrides.push((variable(&model, name)?, None)),
+                name => base.overrides.push((variable(model, name)?, None)),
             }
         }
         for &(i, value) in &base.fixed_controls {
-            within_limits(&model, i, value)?;
+            within_limits(model, i, value)?;
         }
         for (var, value) in &base.overrides {
             if let (Variable::Control(i), Some(v)) = (var, value) {
-                within_limits(&model, *i, *v)?;
+                within_limits(model, *i, *v)?;
             }
         }
         let mut specs = Vec::with_capacity(altitudes.len() * speeds.len());

@@ -119,7 +119,7 @@ mod tests {
                 for k in 1..=n {
                     let r = shard_range(total, Shard::new(k, n).unwrap());
                     assert_eq!(r.start, next);
-                    assert!(r.start % BLOCK == 0 || r.start == total);
+                    assert!(r.start.is_multiple_of(BLOCK) || r.start == total);
                     next = r.end;
                 }
                 assert_eq!(next, total);
