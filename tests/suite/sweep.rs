@@ -446,3 +446,56 @@ fn bad_sweeps_are_refused_with_exit_code_2() {
         assert!(e.contains(message), "{extra:?}: {e}");
     }
 }
+
+/// `--cases`: one condition per row of a CSV table, values with units, in file order; the
+/// rows equal the same conditions given as `--over` axes.
+#[test]
+fn cases_table_rows_are_conditions() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = dir.path().join("cases.csv");
+    std::fs::write(
+        &cases,
+        "altitude,speed\n0ft,400ft/s\n0,500\n10000ft,400ft/s\n10000,500\n",
+    )
+    .unwrap();
+    let (c, out, e) = run(&[
+        "sweep",
+        "aircraft/f16.toml",
+        "--cases",
+        &cases.display().to_string(),
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(c, 0, "{e}");
+    let (c, grid, e) = run(&[
+        "sweep",
+        "aircraft/f16.toml",
+        "--over",
+        "altitude=0,10000ft",
+        "--over",
+        "speed=400,500ft/s",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(c, 0, "{e}");
+    assert_eq!(out, grid);
+    // A misspelt key in the header, and a row of the wrong length, are refused.
+    std::fs::write(&cases, "altitud,speed\n0,400\n").unwrap();
+    let (c, _, e) = run(&[
+        "sweep",
+        "aircraft/f16.toml",
+        "--cases",
+        &cases.display().to_string(),
+    ]);
+    assert_eq!(c, 2);
+    assert!(e.contains("did you mean `altitude`?"), "{e}");
+    std::fs::write(&cases, "altitude,speed\n0,400,3\n").unwrap();
+    let (c, _, e) = run(&[
+        "sweep",
+        "aircraft/f16.toml",
+        "--cases",
+        &cases.display().to_string(),
+    ]);
+    assert_eq!(c, 2);
+    assert!(e.contains(":2: 3 values for 2 keys"), "{e}");
+}
