@@ -74,6 +74,13 @@ impl TrimRequest {
         &self,
         aircraft: &Aircraft,
     ) -> Result<(NonlinearModel, Vec<TrimSpec>), ConditionError> {
+        let model = self.model(aircraft)?;
+        let specs = self.specs(&model, aircraft.units)?;
+        Ok((model, specs))
+    }
+
+    /// The aircraft's nonlinear model with the engines out applied.
+    pub fn model(&self, aircraft: &Aircraft) -> Result<NonlinearModel, ConditionError> {
         let Some(mut model) = aircraft.nonlinear.clone() else {
             return Err(ConditionError::NotTrimmable(aircraft.name.clone()));
         };
@@ -89,7 +96,16 @@ impl TrimRequest {
                 }
             }
         }
-        let fu = aircraft.units;
+        Ok(model)
+    }
+
+    /// One [`TrimSpec`] per condition of the request (altitudes outer, speeds inner) for
+    /// `model` (from [`TrimRequest::model`]), bare numbers in the unit system `fu`.
+    pub fn specs(
+        &self,
+        model: &NonlinearModel,
+        fu: crate::units::UnitSystem,
+    ) -> Result<Vec<TrimSpec>, ConditionError> {
         let values = |v: &ValueList, what: &'static str, d: Dimension| {
             v.to_si(d, fu)
                 .map_err(|source| ConditionError::Values { what, source })
@@ -196,7 +212,7 @@ impl TrimRequest {
                 .push((role_control(ControlRole::Thrust)?, t));
         }
         for (name, text) in &self.fix {
-            let var = variable(&model, name.trim())?;
+            let var = variable(model, name.trim())?;
             let dimension = match var {
                 Variable::Airspeed => Dimension::Speed,
                 Variable::Control(i) if model.controls[i].kind != ControlKind::Angle => {
@@ -215,15 +231,15 @@ impl TrimRequest {
             match name.trim() {
                 // The flight-path angle is a constraint, not a variable: freeing it drops it.
                 "gamma" => base.gamma_rad = None,
-                name => base.overrides.push((variable(&model, name)?, None)),
+                name => base.overrides.push((variable(model, name)?, None)),
             }
         }
         for &(i, value) in &base.fixed_controls {
-            within_limits(&model, i, value)?;
+            within_limits(model, i, value)?;
         }
         for (var, value) in &base.overrides {
             if let (Variable::Control(i), Some(v)) = (var, value) {
-                within_limits(&model, *i, *v)?;
+                within_limits(model, *i, *v)?;
             }
         }
         let mut specs = Vec::with_capacity(altitudes.len() * speeds.len());
@@ -236,7 +252,7 @@ impl TrimRequest {
                 specs.push(s);
             }
         }
-        Ok((model, specs))
+        Ok(specs)
     }
 }
 
