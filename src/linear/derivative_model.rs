@@ -399,14 +399,13 @@ pub fn nondimensional_models(ac: &DerivativeAircraft) -> Result<LinearModels, Li
     let b = ac.geometry.span_m;
     let c = ac.geometry.chord_m;
     let aspect = b / c;
-    let m_hat = 2.0 * mp.mass_kg / (rho * s * c);
-    let iyy_hat = mp.iyy_kg_m2 / (rho * s * (c / 2.0).powi(3));
-    let lat_scale = rho * s * (b / 2.0).powi(3);
-    let (ixx_hat, izz_hat, ixz_hat) = (
-        mp.ixx_kg_m2 / lat_scale,
-        mp.izz_kg_m2 / lat_scale,
-        mp.ixz_kg_m2 / lat_scale,
-    );
+    let super::MassParameters {
+        m_hat,
+        iyy_hat,
+        ixx_hat,
+        izz_hat,
+        ixz_hat,
+    } = super::mass_parameters(ac);
     let id_hat = ixx_hat * izz_hat - ixz_hat * ixz_hat;
     let (sg, cg) = r.gamma_rad.sin_cos();
     let (se, ce) = ac.geometry.thrust_angle_rad.sin_cos();

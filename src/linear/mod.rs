@@ -2,11 +2,15 @@
 //! non-dimensional state-space models, and their axis, state and unit transformations.
 
 mod derivative_model;
+mod derivative_table;
 mod transform;
 
 pub use derivative_model::{
     DimensionalDerivatives, LinearModels, LinearizeError, dimensional_derivatives, linearize,
     nondimensional_models,
+};
+pub use derivative_table::{
+    DerivativeEntry, DerivativeUnit, Divisor, MassParameters, derivative_table, mass_parameters,
 };
 pub use transform::{
     StateSet, convert_units, nondimensionalize, to_alpha_beta_states, to_body_axes,

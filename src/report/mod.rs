@@ -319,6 +319,7 @@ impl<'a> StateSpaceJson<'a> {
     }
 }
 pub mod allocation;
+pub mod derivatives;
 pub mod modes;
 pub mod orbital;
 pub mod quality;
