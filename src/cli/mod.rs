@@ -25,6 +25,7 @@ mod allocate;
 mod completions;
 mod design;
 mod flying_qualities;
+mod inertia;
 mod init;
 mod inversion;
 mod linearize;
@@ -84,7 +85,11 @@ enum Command {
         phugoid linearize aircraft/a4-skyhawk.toml --form nondimensional\n      \
             eqs. 8.13-8.14, time in units of c/2V\n  \
         phugoid linearize aircraft/a4-skyhawk.toml --format csv > a4.csv\n      \
-            one row per matrix entry (docs/output.md)")]
+            one row per matrix entry (docs/output.md)\n  \
+        phugoid linearize aircraft/a4-skyhawk.toml --derivatives\n      \
+            X_u, Z_w, M_q, L_p, N_r, ... (eqs. 8.6, 8.9, app. B), also divided by m or I; m-hat, I-hat\n  \
+        phugoid linearize aircraft/twin-engine.toml --derivatives --units si --format csv\n      \
+            one row, a column per derivative with its unit (x_u_n_s_m, x_u_per_m_1_s, ...)")]
     Linearize(LinearizeArgs),
     /// Modes: eigenvalues, natural frequency, damping, periods, identification (Durham ch. 9-10).
     #[command(after_help = "Examples:\n  \
@@ -224,6 +229,17 @@ enum Command {
         phugoid inversion aircraft/m2-f2.toml --controlled p,r --bandwidth p=2,r=1 --format csv\n      \
             every matrix entry; add --write-law inv.toml to save the law for modes --law inv.toml")]
     Inversion(inversion::InversionArgs),
+    /// Inertia tensor in body, stability, principal or Euler-angle axes; principal moments and the angles to the principal axes (Durham §5.4, problems 5.8-5.9).
+    #[command(after_help = "Examples:\n  \
+        phugoid inertia aircraft/a4-skyhawk.toml\n      \
+            stability (the file's), body and principal axes: I_xp, I_yp, I_zp and the pitch angle to them\n  \
+        phugoid inertia aircraft/a4-skyhawk.toml --axes principal --euler 0,3.51deg,0\n      \
+            problem 5.8: principal axes turned back by epsilon about y\n  \
+        phugoid inertia aircraft/f16.toml --units si --format csv\n      \
+            one row per axis system: axes, roll_deg, pitch_deg, yaw_deg, ixx_kg_m2, ...\n\n\
+        Conventions: products of inertia are +integral(xy dm) and enter the tensor with a minus \
+        sign; I_2 = T_21 I_1 T_21^T with T_21 the passive (frame-to-frame) rotation of Durham eq. 3.1.")]
+    Inertia(inertia::InertiaArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -475,6 +491,7 @@ pub fn run() -> i32 {
         Command::EnginePlane(args) => orbital::run_plane(&args),
         Command::Trim(args) => trim::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Inertia(args) => inertia::run(&args),
         Command::Init(args) => init::run(&args),
         Command::Completions(args) => completions::run(&args),
         Command::Man(args) => man::run(&args),

@@ -16,6 +16,7 @@
 
 use serde::Serialize;
 
+pub mod inertia;
 pub mod rigid_body;
 
 use crate::aero::{AeroModel, AirData, BodyCoefficients};
