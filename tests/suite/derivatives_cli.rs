@@ -59,10 +59,9 @@ fn a4_divided_derivatives_match_durham_ch_10() {
     let (_, zq, _, _) = entry(&doc, "z_q");
     let v = doc["flight_condition"]["airspeed_m_s"].as_f64().unwrap() / phugoid::units::FOOT;
     assert_printed("(Z_q + mV)/(mV)", zq / v + 1.0, "1.00", 0.0);
-    // −0.015151 against −1.52e-2: the 1976 atmosphere's ρ and V; with the book's rounded
-    // ρ = 0.002377, V = 446.6 the value is −0.015158 (tests/suite/linearize_a4.rs).
+    // −0.0151544 against −1.52e-2: inside half a unit (4.6e-5 of 5e-5).
     let (_, xu, _, _) = entry(&doc, "x_u");
-    assert_printed("X_u/m", xu, "-1.52e-2", 1e-6);
+    assert_printed("X_u/m", xu, "-1.52e-2", 0.0);
     let (_, xalpha, _, u) = entry(&doc, "x_alpha");
     assert_eq!(u, "ft/s^2");
     assert_printed("X_w V/m", xalpha, "-2.26", 0.0);
