@@ -34,6 +34,7 @@ mod modes;
 mod orbital;
 mod output;
 mod root_locus;
+mod rotate;
 mod simulate;
 mod transfer;
 mod trim;
@@ -240,6 +241,21 @@ enum Command {
         Conventions: products of inertia are +integral(xy dm) and enter the tensor with a minus \
         sign; I_2 = T_21 I_1 T_21^T with T_21 the passive (frame-to-frame) rotation of Durham eq. 3.1.")]
     Inertia(inertia::InertiaArgs),
+    /// Rotations: 3-2-1 Euler angles, direction cosines, Euler parameters and eigenaxis-angle, composition, and the body/Euler-angle/quaternion rate relations (Durham ch. 3-4, app. C).
+    #[command(after_help = "Examples:\n  \
+        phugoid rotate --rotation euler:0,30deg,0\n      \
+            Durham problem 3.2: 30 deg about y as T, Euler parameters and axis-angle\n  \
+        phugoid rotate --rotation dcm:0.666667,0.333333,0.666667,-0.666667,0.666667,0.333333,-0.333333,-0.666667,0.666667\n      \
+            problem 3.8: eigenaxis (1,-1,1)/sqrt(3), angle 60 deg\n  \
+        phugoid rotate --rotation euler:0,10deg,0 --rotation euler:30deg,0,0 --format csv\n      \
+            problem 3.9: T_x(30) T_y(10) composed (second after first), one CSV row\n  \
+        phugoid rotate --rotation euler:-50,-50,0 --euler-rates 0,0,30\n      \
+            problem 4.5: body rates p, q, r and quaternion rates of a 30 deg/s spin\n\n\
+        Conventions (Durham): frame to frame and passive, {v}_2 = T_21 {v}_1 (eq. 3.1); rows of T_21 are \
+        F2's axes in F1; 3-2-1 angles rotate yaw about z1, then pitch, then roll (eqs. 3.2-3.5, \
+        principal values eq. 3.12); Euler parameters q0 = cos(eta/2), (q1,q2,q3) = e sin(eta/2), \
+        q0 >= 0; body rates are {omega_21}_2. Bare angles are degrees, bare rates deg/s.")]
+    Rotate(rotate::RotateArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -492,6 +508,7 @@ pub fn run() -> i32 {
         Command::Trim(args) => trim::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Inertia(args) => inertia::run(&args),
+        Command::Rotate(args) => rotate::run(&args),
         Command::Init(args) => init::run(&args),
         Command::Completions(args) => completions::run(&args),
         Command::Man(args) => man::run(&args),

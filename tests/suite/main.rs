@@ -34,6 +34,7 @@ mod properties;
 mod quality;
 mod quality_criteria;
 mod root_locus;
+mod rotate_cli;
 mod simulate_cases;
 mod simulate_cli;
 mod simulate_files;
