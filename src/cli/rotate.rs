@@ -163,9 +163,9 @@ pub fn run(args: &RotateArgs) -> Result<String, Failure> {
     let q = EulerParameters::from_dcm(&t);
     let r = AxisAngle::from_euler_parameters(&q);
     let rates = rates(args, &e, &q)?;
-    let deg = |v: &Vec3| [v.x, v.y, v.z].map(f64::to_degrees);
+    let deg = |v: &Vec3| [v.x, v.y, v.z].map(|x| clean(x.to_degrees()));
     let json = RotateJson {
-        euler_deg: [e.x, e.y, e.z].map(f64::to_degrees),
+        euler_deg: [e.x, e.y, e.z].map(|x| clean(x.to_degrees())),
         gimbal_lock: locked,
         dcm: [0, 1, 2].map(|i| [0, 1, 2].map(|j| t.0[(i, j)])),
         quaternion: q.to_array(),
@@ -180,6 +180,11 @@ pub fn run(args: &RotateArgs) -> Result<String, Failure> {
         Format::Csv => report::render_csv(&csv_row(&json)).map_err(Failure::analysis),
         Format::Table => Ok(report::render_tables(&tables(&json))),
     }
+}
+
+/// Round-off below 1e-12 (deg, deg/s) shows as 0: e.g. a roll rate that is 0 by eq. 4.6.
+fn clean(x: f64) -> f64 {
+    if x.abs() < 1e-12 { 0.0 } else { x }
 }
 
 fn csv_row(j: &RotateJson) -> DataTable {
