@@ -102,6 +102,8 @@ enum Command {
             §9.4.2 and literal (eqs. 10.1-10.6) approximations beside the exact roots\n  \
         phugoid modes aircraft/a4-skyhawk.toml --model-name longitudinal --response 2 --duration 120s --format csv\n      \
             time history of the phugoid alone (x(0) = Re v, eq. 9.8)\n  \
+        phugoid modes aircraft/a4-skyhawk.toml --modal-form\n      \
+            modal matrix M, M^-1 A M in real block form and M^-1 B (each input's drive of each mode)\n  \
         phugoid modes aircraft/m2-f2.toml --format json")]
     Modes(ModesArgs),
     /// MIL-F-8785C flying-qualities Levels (with MIL-STD-1797A differences), Durham ch. 11.

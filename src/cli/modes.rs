@@ -28,6 +28,10 @@ pub struct ModesArgs {
     /// Show mode approximations (§9.4.2 numerical, eqs. 10.1-10.6 literal) beside the exact roots.
     #[arg(long)]
     approximations: bool,
+    /// The real modal form (Durham §9.3): modal matrix M, M^-1 A M in real block form
+    /// (σ, ω; −ω, σ for a pair) and M^-1 B, how strongly each input drives each mode.
+    #[arg(long)]
+    modal_form: bool,
     /// Initial-condition response (eq. 9.8): a mode number (x(0) = Re v of that mode) or
     /// x(0) as comma-separated values in the model's units, e.g. 0,0.01,0,0.
     #[arg(long, value_name = "MODE|x0", allow_hyphen_values = true)]
@@ -55,6 +59,8 @@ struct ModesModelJson {
     approximations: Vec<phugoid::modes::Approximation>,
     #[serde(skip_serializing_if = "Option::is_none")]
     response: Option<phugoid::state_space::TimeResponse>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    modal_form: Option<phugoid::modes::ModalForm>,
 }
 
 #[derive(Serialize)]
@@ -107,7 +113,8 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
         );
     }
     let scaling = scaling.filter(|_| args.scaled);
-    let mut tables: Vec<Vec<phugoid::report::DataTable>> = vec![Vec::new(); 5];
+    let mut tables: Vec<Vec<phugoid::report::DataTable>> = vec![Vec::new(); 6];
+    let mut modal_tables = Vec::new();
     let mut json = Vec::new();
     for ss in &models {
         let analysis = modes::analyze(ss).map_err(Failure::of)?;
@@ -169,10 +176,24 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
                 "Initial-condition response",
             ));
         }
+        let modal_form = if args.modal_form {
+            let f = modes::modal_form(ss, &analysis).ok_or_else(|| {
+                Failure::analysis(format!(
+                    "{} model: the modal matrix is singular (a defective A): no modal form",
+                    ss.name
+                ))
+            })?;
+            modal_tables.extend(phugoid::report::modes::modal_form_tables(ss, &f));
+            tables[5].push(phugoid::report::modes::modal_form_csv(ss, &f));
+            Some(f)
+        } else {
+            None
+        };
         json.push(ModesModelJson {
             analysis,
             approximations,
             response,
+            modal_form,
         });
     }
     if let Some(path) = &args.plot {
@@ -196,6 +217,7 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
     match args.model.format {
         Format::Table => {
             let heading = flight_condition_line(&aircraft, units);
+            tables[5] = modal_tables;
             let all: Vec<_> = tables.into_iter().flatten().collect();
             Ok(format!("{heading}\n\n{}", report::render_tables(&all)))
         }
@@ -203,7 +225,7 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
             // One flat table: the modes, or the single detail table asked for.
             let pick = single_detail(
                 &tables,
-                "--eigenvectors, --sensitivity, --approximations, --response",
+                "--eigenvectors, --sensitivity, --approximations, --response, --modal-form",
             )?
             .unwrap_or(0);
             let flat = stack_tables(&tables[pick])?;

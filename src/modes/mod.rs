@@ -34,6 +34,7 @@ pub mod approximation;
 pub mod eigenvectors;
 pub mod identify;
 pub mod literal;
+pub mod modal_form;
 pub mod response;
 
 pub use analysis::analyze;
@@ -44,6 +45,7 @@ pub use literal::{
     LateralLiteral, LiteralApproximation, LongitudinalLiteral, literal_inputs, literal_lateral,
     literal_longitudinal, match_literal,
 };
+pub use modal_form::{ModalForm, modal_form};
 pub use response::{InitialCondition, MAX_SAMPLES, initial_condition_response};
 
 /// rcond of M below which the matrix counts as defective.

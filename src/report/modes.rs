@@ -220,3 +220,93 @@ pub fn warnings_table(model: &str, warnings: &[Warning]) -> DataTable {
     }
     t
 }
+
+/// The real modal form for a terminal: M (rows: states), M⁻¹AM and M⁻¹B (rows: modal
+/// coordinates), titled with the model name.
+pub fn modal_form_tables(
+    ss: &crate::state_space::StateSpace,
+    form: &crate::modes::ModalForm,
+) -> Vec<DataTable> {
+    let table = |title: String, corner: &str, rows: &[String], cols: &[String], m: &[Vec<f64>]| {
+        let mut columns = vec![corner.to_string()];
+        columns.extend(cols.iter().cloned());
+        let mut t = DataTable {
+            title,
+            columns,
+            rows: Vec::new(),
+        };
+        for (name, r) in rows.iter().zip(m) {
+            let mut row: Vec<Value> = vec![name.as_str().into()];
+            row.extend(r.iter().map(|&x| Value::Number(x)));
+            t.rows.push(row);
+        }
+        t
+    };
+    let states: Vec<String> = ss.states.iter().map(|s| s.label()).collect();
+    let inputs: Vec<String> = ss.inputs.iter().map(|s| s.label()).collect();
+    vec![
+        table(
+            format!("Modal matrix M, x = M z ({} model)", ss.name),
+            "state",
+            &states,
+            &form.coordinates,
+            &form.m,
+        ),
+        table(
+            format!(
+                "M^-1 A M, real block form ({} model; off-block residual {:.1e})",
+                ss.name, form.off_block_residual
+            ),
+            "d/dt",
+            &form.coordinates,
+            &form.coordinates,
+            &form.lambda,
+        ),
+        table(
+            format!(
+                "M^-1 B: each input's drive of each mode ({} model)",
+                ss.name
+            ),
+            "d/dt",
+            &form.coordinates,
+            &inputs,
+            &form.m_inv_b,
+        ),
+    ]
+}
+
+/// Column names of [`modal_form_csv`] (docs/output.md).
+pub const MODAL_FORM_CSV_COLUMNS: [&str; 5] = ["model", "matrix", "row", "column", "value"];
+
+/// The real modal form as one long table: one row per entry of M, M^-1 A M and M^-1 B.
+pub fn modal_form_csv(
+    ss: &crate::state_space::StateSpace,
+    form: &crate::modes::ModalForm,
+) -> DataTable {
+    let mut t = DataTable::new("", &MODAL_FORM_CSV_COLUMNS);
+    let states: Vec<String> = ss.states.iter().map(|s| s.name.clone()).collect();
+    let inputs: Vec<String> = ss.inputs.iter().map(|s| s.name.clone()).collect();
+    let coords: Vec<String> = form
+        .coordinates
+        .iter()
+        .map(|c| c.replace(' ', "_"))
+        .collect();
+    for (matrix, rows, cols, m) in [
+        ("M", &states, &coords, &form.m),
+        ("M_inv_A_M", &coords, &coords, &form.lambda),
+        ("M_inv_B", &coords, &inputs, &form.m_inv_b),
+    ] {
+        for (r, row) in rows.iter().zip(m) {
+            for (c, &x) in cols.iter().zip(row) {
+                t.rows.push(vec![
+                    ss.name.as_str().into(),
+                    matrix.into(),
+                    r.as_str().into(),
+                    c.as_str().into(),
+                    Value::Number(x),
+                ]);
+            }
+        }
+    }
+    t
+}

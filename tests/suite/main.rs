@@ -22,6 +22,7 @@ mod kinematics_durham;
 mod layering;
 mod linearize_a4;
 mod margins;
+mod modal_form_cli;
 mod modes;
 mod modes_cli;
 mod nyquist;
