@@ -25,6 +25,7 @@ mod allocate;
 mod completions;
 mod design;
 mod flying_qualities;
+mod inertia;
 mod init;
 mod inversion;
 mod linearize;
@@ -33,6 +34,7 @@ mod modes;
 mod orbital;
 mod output;
 mod root_locus;
+mod rotate;
 mod simulate;
 mod sweep;
 mod transfer;
@@ -85,7 +87,11 @@ enum Command {
         phugoid linearize aircraft/a4-skyhawk.toml --form nondimensional\n      \
             eqs. 8.13-8.14, time in units of c/2V\n  \
         phugoid linearize aircraft/a4-skyhawk.toml --format csv > a4.csv\n      \
-            one row per matrix entry (docs/output.md)")]
+            one row per matrix entry (docs/output.md)\n  \
+        phugoid linearize aircraft/a4-skyhawk.toml --derivatives\n      \
+            X_u, Z_w, M_q, L_p, N_r, ... (eqs. 8.6, 8.9, app. B), also divided by m or I; m-hat, I-hat\n  \
+        phugoid linearize aircraft/twin-engine.toml --derivatives --units si --format csv\n      \
+            one row, a column per derivative with its unit (x_u_n_s_m, x_u_per_m_1_s, ...)")]
     Linearize(LinearizeArgs),
     /// Modes: eigenvalues, natural frequency, damping, periods, identification (Durham ch. 9-10).
     #[command(after_help = "Examples:\n  \
@@ -97,6 +103,8 @@ enum Command {
             §9.4.2 and literal (eqs. 10.1-10.6) approximations beside the exact roots\n  \
         phugoid modes aircraft/a4-skyhawk.toml --model-name longitudinal --response 2 --duration 120s --format csv\n      \
             time history of the phugoid alone (x(0) = Re v, eq. 9.8)\n  \
+        phugoid modes aircraft/a4-skyhawk.toml --modal-form\n      \
+            modal matrix M, M^-1 A M in real block form and M^-1 B (each input's drive of each mode)\n  \
         phugoid modes aircraft/m2-f2.toml --format json")]
     Modes(ModesArgs),
     /// MIL-F-8785C flying-qualities Levels (with MIL-STD-1797A differences), Durham ch. 11.
@@ -248,6 +256,32 @@ enum Command {
             the rows of 4 shards (`phugoid sweep ... --format csv --shard K/4 > part-K.csv`) in order, the header once;\n      \
             the result is byte for byte the output of the sweep run as one process")]
     Merge(sweep::MergeArgs),
+    /// Inertia tensor in body, stability, principal or Euler-angle axes; principal moments and the angles to the principal axes (Durham §5.4, problems 5.8-5.9).
+    #[command(after_help = "Examples:\n  \
+        phugoid inertia aircraft/a4-skyhawk.toml\n      \
+            stability (the file's), body and principal axes: I_xp, I_yp, I_zp and the pitch angle to them\n  \
+        phugoid inertia aircraft/a4-skyhawk.toml --axes principal --euler 0,3.51deg,0\n      \
+            problem 5.8: principal axes turned back by epsilon about y\n  \
+        phugoid inertia aircraft/f16.toml --units si --format csv\n      \
+            one row per axis system: axes, roll_deg, pitch_deg, yaw_deg, ixx_kg_m2, ...\n\n\
+        Conventions: products of inertia are +integral(xy dm) and enter the tensor with a minus \
+        sign; I_2 = T_21 I_1 T_21^T with T_21 the passive (frame-to-frame) rotation of Durham eq. 3.1.")]
+    Inertia(inertia::InertiaArgs),
+    /// Rotations: 3-2-1 Euler angles, direction cosines, Euler parameters and eigenaxis-angle, composition, and the body/Euler-angle/quaternion rate relations (Durham ch. 3-4, app. C).
+    #[command(after_help = "Examples:\n  \
+        phugoid rotate --rotation euler:0,30deg,0\n      \
+            Durham problem 3.2: 30 deg about y as T, Euler parameters and axis-angle\n  \
+        phugoid rotate --rotation dcm:0.666667,0.333333,0.666667,-0.666667,0.666667,0.333333,-0.333333,-0.666667,0.666667\n      \
+            problem 3.8: eigenaxis (1,-1,1)/sqrt(3), angle 60 deg\n  \
+        phugoid rotate --rotation euler:0,10deg,0 --rotation euler:30deg,0,0 --format csv\n      \
+            problem 3.9: T_x(30) T_y(10) composed (second after first), one CSV row\n  \
+        phugoid rotate --rotation euler:-50,-50,0 --euler-rates 0,0,30\n      \
+            problem 4.5: body rates p, q, r and quaternion rates of a 30 deg/s spin\n\n\
+        Conventions (Durham): frame to frame and passive, {v}_2 = T_21 {v}_1 (eq. 3.1); rows of T_21 are \
+        F2's axes in F1; 3-2-1 angles rotate yaw about z1, then pitch, then roll (eqs. 3.2-3.5, \
+        principal values eq. 3.12); Euler parameters q0 = cos(eta/2), (q1,q2,q3) = e sin(eta/2), \
+        q0 >= 0; body rates are {omega_21}_2. Bare angles are degrees, bare rates deg/s.")]
+    Rotate(rotate::RotateArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -519,6 +553,8 @@ pub fn run() -> i32 {
         Command::EnginePlane(args) => orbital::run_plane(&args),
         Command::Trim(args) => trim::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Inertia(args) => inertia::run(&args),
+        Command::Rotate(args) => rotate::run(&args),
         Command::Init(args) => init::run(&args),
         Command::Completions(args) => completions::run(&args),
         Command::Man(args) => man::run(&args),
