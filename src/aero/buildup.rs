@@ -195,6 +195,27 @@ impl BuildUp {
             || self.tables.iter().any(|t| t.inputs.iter().any(uses))
     }
 
+    /// The first table input outside its breakpoints at this condition, as (table, input
+    /// index, value, lowest, highest): where a table with `edge = "linear"` or `"clamp"`
+    /// extrapolates or holds its edge instead of using data.
+    pub fn outside_data(
+        &self,
+        a: &AirData,
+        controls: &[f64],
+    ) -> Option<(String, usize, f64, f64, f64)> {
+        for t in &self.tables {
+            for (k, var) in t.inputs.iter().enumerate() {
+                let bp = &t.table.breakpoints[k];
+                let x = var.value(a, controls);
+                let (lo, hi) = (bp[0], bp[bp.len() - 1]);
+                if bp.len() > 1 && (x < lo || x > hi) {
+                    return Some((t.table.name.clone(), k, x, lo, hi));
+                }
+            }
+        }
+        None
+    }
+
     /// Evaluate the build-up and express it in body axes.
     pub fn coefficients(
         &self,

@@ -93,6 +93,19 @@ pub enum AeroModel {
 }
 
 impl AeroModel {
+    /// The first table input outside its data at this condition (table, input index, value,
+    /// lowest and highest breakpoint); derivative models have no tables.
+    pub fn outside_data(
+        &self,
+        a: &AirData,
+        controls: &[f64],
+    ) -> Option<(String, usize, f64, f64, f64)> {
+        match self {
+            AeroModel::BuildUp(b) => b.outside_data(a, controls),
+            AeroModel::Derivatives(_) => None,
+        }
+    }
+
     /// Whether any coefficient depends on α̇ (then the equations of motion are implicit in α̇
     /// and [`crate::dynamics`] iterates on it).
     pub fn uses_alpha_dot(&self) -> bool {

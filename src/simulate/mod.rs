@@ -200,6 +200,7 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
     let mut first_lock: Option<f64> = None;
     let mut first_still: Option<f64> = None;
     let mut first_unavailable: Option<(f64, String)> = None;
+    let mut first_outside: Option<(f64, String)> = None;
     let mut u = vec![0.0; schedule.base.len()];
     let mut record = |sys: &RigidBodySystem<'_, V>, t: f64, x: &[f64]| {
         response.time_s.push(t);
@@ -221,6 +222,11 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
                 }
                 if s.air.airspeed_m_s == 0.0 && first_still.is_none() {
                     first_still = Some(t);
+                }
+                if first_outside.is_none()
+                    && let Some(m) = vehicle.outside_data(&s.air, &u)
+                {
+                    first_outside = Some((t, m));
                 }
                 for (c, sig) in response.outputs.iter_mut().zip(&signals) {
                     c.values.push(sig.value(&s));
@@ -262,7 +268,7 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
         let last_segment = segment + 1 == ends.len();
         let mut last = x.clone();
         let mut calls = 0usize;
-        let report = integrate::integrate_at(&sys, &options.integrator, &x, &times, |t, xs| {
+        let run = integrate::integrate_at(&sys, &options.integrator, &x, &times, |t, xs| {
             let is_start = calls == 0;
             calls += 1;
             // A grid time at a breakpoint is recorded at the start of the next segment, so
@@ -276,7 +282,21 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
                 record(&sys, t, xs);
             }
             last.copy_from_slice(xs);
-        })?;
+        });
+        let report = match run {
+            Ok(r) => r,
+            Err(e) if segment == 0 => return Err(e.into()),
+            // A later segment that cannot start (the new input drives the model out of its
+            // data at once): the run stops there, keeping what was computed.
+            Err(e) => {
+                termination = Termination::ModelStop(integrate::ModelStop {
+                    kind: integrate::ModelStopKind::Vehicle,
+                    message: format!("at the input change at t = {t_start} s: {e}"),
+                });
+                stats.final_time_s = t_start;
+                break;
+            }
+        };
         next = if end_on_grid { k + 1 } else { k };
         start_on_grid = end_on_grid;
         stats.steps += report.stats.steps;
@@ -307,6 +327,13 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
             message: format!(
                 "the airspeed was zero at t = {t} s: alpha and beta are reported as 0"
             ),
+        });
+    }
+    if let Some((t, m)) = first_outside {
+        response.warnings.push(Warning {
+            kind: WarningKind::OutsideData,
+            time_s: Some(t),
+            message: format!("from t = {t} s (first output row): {m}"),
         });
     }
     if let Some((t, m)) = first_unavailable {

@@ -83,6 +83,21 @@ impl Vehicle for NonlinearVehicle<'_> {
         self.alpha_dot
     }
 
+    fn outside_data(&self, air: &AirState, controls: &[f64]) -> Option<String> {
+        let g = &self.model.geometry;
+        let ad = AirData {
+            span_m: g.span_m,
+            chord_m: g.chord_m,
+            ..air_data(air)
+        };
+        let (table, k, x, lo, hi) = self.model.aero.outside_data(&ad, controls)?;
+        Some(format!(
+            "input {} of table `{table}` is {x:.4} (its data span {lo} to {hi}): the table is \
+             extrapolated or held at its edge there",
+            k + 1
+        ))
+    }
+
     fn loads(
         &self,
         air: &AirState,
@@ -90,21 +105,7 @@ impl Vehicle for NonlinearVehicle<'_> {
         states: &[f64],
         state_rates: &mut [f64],
     ) -> Result<Loads, VehicleError> {
-        let ad = AirData {
-            airspeed_m_s: air.airspeed_m_s,
-            alpha_rad: air.alpha_rad,
-            beta_rad: air.beta_rad,
-            alpha_dot_rad_s: air.alpha_dot_rad_s,
-            p: air.rates_rad_s.x,
-            q: air.rates_rad_s.y,
-            r: air.rates_rad_s.z,
-            mach: air.mach,
-            altitude_m: air.altitude_m,
-            qbar_pa: air.qbar_pa,
-            density_kg_m3: air.density_kg_m3,
-            span_m: 0.0,
-            chord_m: 0.0,
-        };
+        let ad = air_data(air);
         let l = self
             .model
             .body_loads(&ad, controls, states, state_rates)
@@ -113,6 +114,26 @@ impl Vehicle for NonlinearVehicle<'_> {
             force_body_n: Vec3::from(l.force_n),
             moment_body_n_m: Vec3::from(l.moment_n_m),
         })
+    }
+}
+
+/// The simulator's air state as the aerodynamic models' [`AirData`] (span and chord are
+/// filled in by the model).
+fn air_data(air: &AirState) -> AirData {
+    AirData {
+        airspeed_m_s: air.airspeed_m_s,
+        alpha_rad: air.alpha_rad,
+        beta_rad: air.beta_rad,
+        alpha_dot_rad_s: air.alpha_dot_rad_s,
+        p: air.rates_rad_s.x,
+        q: air.rates_rad_s.y,
+        r: air.rates_rad_s.z,
+        mach: air.mach,
+        altitude_m: air.altitude_m,
+        qbar_pa: air.qbar_pa,
+        density_kg_m3: air.density_kg_m3,
+        span_m: 0.0,
+        chord_m: 0.0,
     }
 }
 

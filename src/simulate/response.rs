@@ -53,6 +53,9 @@ pub enum WarningKind {
     ZeroAirspeed,
     /// An output could not be computed at some time (NaN in the table).
     OutputUnavailable,
+    /// A model input left the range of the vehicle's data (a table extrapolated or held
+    /// at its edge): the run goes on, on the file's edge policy.
+    OutsideData,
 }
 
 /// A non-fatal observation about a run.

@@ -92,6 +92,12 @@ pub trait Vehicle {
     fn uses_alpha_dot(&self) -> bool {
         false
     }
+    /// Where the vehicle's data end: a sentence naming the first model input outside the
+    /// range of its data at `air` and `controls` (e.g. a table extrapolated), if any. Asked
+    /// once per output row, for a warning. Default: none.
+    fn outside_data(&self, _air: &AirState, _controls: &[f64]) -> Option<String> {
+        None
+    }
     /// Forces and moments at `air` with controls `controls` and the vehicle's states
     /// `states`; writes the rates of those states into `state_rates`. Must not allocate:
     /// it is called four times per RK4 step.

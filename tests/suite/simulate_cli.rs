@@ -292,3 +292,45 @@ fn table_summarizes_peaks_steps_and_why_it_stopped() {
         assert!(out.contains(needle), "{needle}: {out}");
     }
 }
+
+#[test]
+fn leaving_a_tables_data_is_reported_once_with_the_time() {
+    // The F-16's tables extrapolate linearly (Stevens & Lewis's own code does): a 40°
+    // elevator step is outside the ±24° of the CX table's elevator input from the step on.
+    let (code, _, err) = run(&[
+        "simulate",
+        "aircraft/f16.toml",
+        "--trim",
+        "--speed 502ft/s --altitude 10000ft",
+        "--input",
+        "elevator=step(40deg, at=1s)",
+        "--duration",
+        "2s",
+        "--dt",
+        "0.5s",
+        "--format",
+        "csv",
+        "--no-ground",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let warnings: Vec<&str> = err.lines().filter(|l| l.starts_with("warning:")).collect();
+    assert_eq!(warnings.len(), 1, "{err}");
+    assert!(
+        warnings[0].contains("from t = 1 s") && warnings[0].contains("table `CX` is 39.3440"),
+        "{err}"
+    );
+    // A small doublet stays inside every table.
+    let (code, _, err) = run(&[
+        "simulate",
+        "aircraft/f16.toml",
+        "--trim",
+        "--speed 502ft/s --altitude 10000ft",
+        "--input",
+        "elevator=doublet(1deg, at=1s, width=0.5s)",
+        "--duration",
+        "3s",
+        "--no-ground",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning:"), "{err}");
+}
