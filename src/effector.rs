@@ -45,6 +45,26 @@ pub enum ControlKind {
     Force,
 }
 
+impl ControlKind {
+    /// The unit of its internal (SI) value: `rad`, `1` or `N`.
+    pub fn si_unit(self) -> &'static str {
+        match self {
+            ControlKind::Angle => "rad",
+            ControlKind::Fraction => "1",
+            ControlKind::Force => "N",
+        }
+    }
+
+    /// The dimension of its value in the quantity grammar.
+    pub fn dimension(self) -> crate::units::Dimension {
+        match self {
+            ControlKind::Angle => crate::units::Dimension::Angle,
+            ControlKind::Fraction => crate::units::Dimension::Dimensionless,
+            ControlKind::Force => crate::units::Dimension::Force,
+        }
+    }
+}
+
 /// A control effector of a nonlinear model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ControlDef {

@@ -246,11 +246,7 @@ fn run_aircraft(
         .iter()
         .map(|c| ControlName {
             name: c.name.clone(),
-            dimension: match c.kind {
-                phugoid::effector::ControlKind::Angle => Dimension::Angle,
-                phugoid::effector::ControlKind::Fraction => Dimension::Dimensionless,
-                phugoid::effector::ControlKind::Force => Dimension::Force,
-            },
+            dimension: c.kind.dimension(),
         })
         .collect();
     let mut schedule = simulate::ControlSchedule::constant(&trim.controls);

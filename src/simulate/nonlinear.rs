@@ -10,7 +10,6 @@ use super::{SimulationOptions, Vec3};
 use crate::aero::AirData;
 use crate::dynamics::rigid_body::{InitialCondition, MassProperties, RateFrame};
 use crate::dynamics::{self, NonlinearModel};
-use crate::effector::ControlKind;
 use crate::kinematics::Euler321;
 
 /// A [`NonlinearModel`] flown by the 6-DOF simulator.
@@ -68,14 +67,7 @@ impl Vehicle for NonlinearVehicle<'_> {
         self.model
             .controls
             .iter()
-            .map(|c| {
-                let unit = match c.kind {
-                    ControlKind::Angle => "rad",
-                    ControlKind::Fraction => "1",
-                    ControlKind::Force => "N",
-                };
-                (c.name.clone(), unit.to_string())
-            })
+            .map(|c| (c.name.clone(), c.kind.si_unit().to_string()))
             .collect()
     }
 

@@ -80,12 +80,7 @@ fn jacobians(
 
 fn control_signal(model: &NonlinearModel, j: usize) -> Signal {
     let c = &model.controls[j];
-    let unit = match c.kind {
-        ControlKind::Angle => "rad",
-        ControlKind::Fraction => "1",
-        ControlKind::Force => "N",
-    };
-    let mut s = Signal::new(&c.name, unit);
+    let mut s = Signal::new(&c.name, c.kind.si_unit());
     if let Some(role) = c.role {
         s.kind = match role {
             crate::effector::ControlRole::Thrust => SignalKind::ThrustControl,
