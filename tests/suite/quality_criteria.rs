@@ -12,7 +12,7 @@ fn none<T>() -> Result<T, String> {
 }
 
 /// Measured data with nothing measured.
-fn blank() -> FlightData {
+pub(crate) fn blank() -> FlightData {
     FlightData {
         short_period: none(),
         phugoid: none(),
@@ -144,4 +144,44 @@ fn category_b_dutch_roll_frequency_floor_is_0_4() {
         zeta: 0.5,
     }));
     assert_ne!(graded(&d, &b, "wn_d").0, Some(Level::One));
+}
+
+#[test]
+fn flight_path_slope_is_gamma_over_speed_in_the_pitch_control_steady_state() {
+    // 3.2.1.3: dγ/dV from the steady state x = −A⁻¹ B δ after a pitch-control step at fixed
+    // throttle, γ = θ − α. By hand, for A = diag(−1, −2, −3, −0.5) and B = (2 ft/s,
+    // 0.5°, 0, 0.2°) per unit input: Δu = 2 ft/s = 0.6096 m/s = 1.184968 kt, Δα = 0.25°,
+    // Δθ = 0.4°, Δγ = 0.15°, dγ/dV = 0.15/1.184968 = 0.1265857 deg/kt (θ + α would give
+    // 0.5485).
+    use phugoid::quality::{ExtractOptions, extract};
+    use phugoid::state_space::{Signal, StateSpace};
+    let ss = StateSpace {
+        name: "longitudinal".into(),
+        states: vec![
+            Signal::new("u", "ft/s"),
+            Signal::new("alpha", "deg"),
+            Signal::new("q", "deg/s"),
+            Signal::new("theta", "deg"),
+        ],
+        inputs: vec![Signal::new("elevator", "deg")],
+        a: nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+            -1.0, -2.0, -3.0, -0.5,
+        ])),
+        b: nalgebra::DMatrix::from_column_slice(4, 1, &[2.0, 0.5, 0.0, 0.2]),
+        time_unit: "s".into(),
+        outputs: Vec::new(),
+    };
+    let opts = ExtractOptions {
+        airspeed_m_s: None,
+        n_alpha_approx: None,
+        roll_deflection_rad: None,
+        speed_range: None,
+        class: Class::IV,
+        category: Category::C,
+    };
+    let slope = extract(&[ss], &opts).flight_path_slope.unwrap();
+    let knot = 1852.0 / 3600.0;
+    let by_hand = 0.15 / (2.0 * 0.3048 / knot);
+    assert!((slope - by_hand).abs() < 1e-12, "{slope} vs {by_hand}");
+    assert!((by_hand - 0.1265857).abs() < 5e-8);
 }
