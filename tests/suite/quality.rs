@@ -311,15 +311,13 @@ fn relaxed_stability_real_roots_are_judged_not_hidden() {
         Status::InsufficientData(_)
     ));
     // The unstable real "phugoid" root is an aperiodic speed divergence (3.2.1.1).
+    // numpy.linalg.eigvals of the file's A: the divergent root is 0.09726291647 1/s, so
+    // T2 = ln 2/λ = 7.126531 s > 6 s: Level 3, margin 1.126531 s.
     let div = row(&a, "T2_speed_divergence");
-    assert!(div.measured.is_some());
+    assert!((div.measured.unwrap() - 7.126531).abs() < 1e-6, "{div:?}");
+    assert!((div.margin.unwrap() - 1.126531).abs() < 1e-6);
+    assert_eq!(div.level, Some(Level::Three));
     assert!(matches!(row(&a, "zeta_p").status, Status::NotApplicable(_)));
-}
-
-#[test]
-fn synthetic_oscillation_grades() {
-    let o = Oscillation { wn: 2.0, zeta: 0.2 };
-    assert!((o.zeta_wn() - 0.4).abs() < 1e-15);
 }
 
 #[test]
@@ -418,8 +416,14 @@ fn trimmed_nonlinear_model_is_assessed() {
     let Ok(Some(dr)) = e.data.dutch_roll else {
         panic!("{:?}", e.data.dutch_roll)
     };
-    assert!(dr.wn > 1.0 && dr.zeta > 0.0, "{dr:?}");
-    assert_eq!(row(&e.assessment, "tau_R").status, Status::Evaluated);
+    // The roots `phugoid modes --trim "--speed 502ft/s --altitude 0ft"` prints for the same
+    // linearization (Dutch roll −0.423541 ± 3.063925j, roll −3.614495): the assessment must
+    // read them, not another trim.
+    assert!((dr.wn - 3.093061).abs() < 5e-6, "{dr:?}");
+    assert!((dr.zeta - 0.1369326).abs() < 5e-7, "{dr:?}");
+    let tau_r = row(&e.assessment, "tau_R");
+    assert!((tau_r.measured.unwrap() - 0.2766638).abs() < 5e-7, "{tau_r:?}");
+    assert_eq!(tau_r.level, Some(Level::One));
 }
 
 /// Roll performance (3.3.4): the time to bank under abrupt full aileron, found by the

@@ -188,7 +188,11 @@ fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Opti
             return Some((d, "zeta_d", true));
         }
         "zeta_d_wn_d" => {
-            d.dutch_roll = Ok(Some(Oscillation { wn: 1.0, zeta: x }));
+            // ω 2 rad/s: ζω = (x/2)·2 = x exactly, and a ζω that forgot ω would fail.
+            d.dutch_roll = Ok(Some(Oscillation {
+                wn: 2.0,
+                zeta: x / 2.0,
+            }));
             return Some((d, "zeta_d_wn_d", true));
         }
         "wn_d" => {
@@ -204,7 +208,10 @@ fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Opti
             return Some((d, "T2_spiral", false));
         }
         "zeta_RS_wn_RS" => {
-            d.roll_spiral = Ok(Some(Oscillation { wn: 1.0, zeta: x }));
+            d.roll_spiral = Ok(Some(Oscillation {
+                wn: 2.0,
+                zeta: x / 2.0,
+            }));
             return Some((d, "zeta_RS_wn_RS", true));
         }
         "p_min_over_p_peak" => {

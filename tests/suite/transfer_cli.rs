@@ -141,8 +141,16 @@ fn lateral_steady_state_warns_10_2_5() {
     assert!(err.contains("warning:") && err.contains("10.2.5"), "{err}");
 }
 
+/// Bode, margins and step response through the CLI, by value: python-control and scipy on
+/// the model `phugoid linearize` prints (tests/crosscheck/transfer_cli_values.py): θ/δe at
+/// 0.01, 1, 100 rad/s is 5.3098194384 dB ∠−145.2084261509°, 4.4352936958 dB
+/// ∠127.3888580857° (−232.611… unwrapped), −57.8368500131 dB ∠0.8758994720° (−359.124…);
+/// the loop −θ/δe has PM 40.6092198624° at 4.3467795254 rad/s and no phase crossover; a
+/// −1° step gives θ = 0.018500281118, 0.039071326179 rad and γ = 0.002134850007,
+/// 0.011683581176 rad at 0.5 and 1 s.
 #[test]
-fn bode_margins_and_response_csv_columns() {
+fn bode_margins_and_response_values() {
+    let value = |row: &[String], i: usize| -> f64 { row[i].parse().unwrap() };
     let (code, out, err) = run(&[
         "transfer",
         "aircraft/a4-skyhawk.toml",
@@ -151,6 +159,12 @@ fn bode_margins_and_response_csv_columns() {
         "--output",
         "theta",
         "--bode",
+        "--freq-min",
+        "0.01",
+        "--freq-max",
+        "100",
+        "--points",
+        "5",
         "--format",
         "csv",
     ]);
@@ -167,7 +181,16 @@ fn bode_margins_and_response_csv_columns() {
             "phase_deg"
         ]
     );
-    assert_eq!(rows.len(), 200);
+    assert_eq!(rows.len(), 5);
+    for (i, w, mag, phase) in [
+        (0, 0.01, 5.3098194384, -145.2084261509),
+        (2, 1.0, 4.4352936958, 127.3888580857 - 360.0),
+        (4, 100.0, -57.8368500131, 0.8758994720 - 360.0),
+    ] {
+        assert!((value(&rows[i], 3) - w).abs() < 1e-12 * w);
+        assert!((value(&rows[i], 4) - mag).abs() < 1e-9, "{:?}", rows[i]);
+        assert!((value(&rows[i], 5) - phase).abs() < 1e-9, "{:?}", rows[i]);
+    }
     let (code, out, _) = run(&[
         "transfer",
         "aircraft/a4-skyhawk.toml",
@@ -182,9 +205,17 @@ fn bode_margins_and_response_csv_columns() {
         "csv",
     ]);
     assert_eq!(code, 0);
-    assert!(out.starts_with(
-        "model,input,output,loop_gain,gain_margin_db,phase_crossover_rad_s,phase_margin_deg,gain_crossover_rad_s,closed_loop,rhp_poles_open_loop,rhp_poles_closed_loop,encirclements\n"
-    ));
+    let (header, rows) = csv_rows(&out);
+    assert_eq!(
+        header.join(","),
+        "model,input,output,loop_gain,gain_margin_db,phase_crossover_rad_s,phase_margin_deg,gain_crossover_rad_s,closed_loop,rhp_poles_open_loop,rhp_poles_closed_loop,encirclements"
+    );
+    assert_eq!(rows.len(), 1);
+    let r = &rows[0];
+    assert_eq!((r[4].as_str(), r[5].as_str()), ("", ""), "{r:?}");
+    assert!((value(r, 6) - 40.6092198624).abs() < 1e-8, "{r:?}");
+    assert!((value(r, 7) - 4.3467795254).abs() < 1e-8, "{r:?}");
+    assert_eq!(&r[8..], ["stable", "0", "0", "0"]);
     let (code, out, err) = run(&[
         "transfer",
         "aircraft/a4-skyhawk.toml",
@@ -210,6 +241,21 @@ fn bode_margins_and_response_csv_columns() {
         ["t_s", "elevator_rad", "theta_rad", "nz", "gamma_rad"]
     );
     assert_eq!(rows.len(), 3);
+    for (i, theta, gamma) in [
+        (1, 0.018500281118, 0.002134850007),
+        (2, 0.039071326179, 0.011683581176),
+    ] {
+        assert!((value(&rows[i], 1) + 1f64.to_radians()).abs() < 1e-15);
+        assert!((value(&rows[i], 2) - theta).abs() < 1e-11, "{:?}", rows[i]);
+        assert!((value(&rows[i], 4) - gamma).abs() < 1e-11, "{:?}", rows[i]);
+    }
+    // n_z at t = 0 is the feedthrough −(V/g)·Z_δe·δe = −(V/g)·B_α·δe (no state yet):
+    // V = Mach 0.4 × 340.294 m/s (USSA 1976 sea level) = 446.580 ft/s, g = 32.17405 ft/s²,
+    // B_α = −0.0907270615 /s (the linearize output) → −0.0219790 for −1°.
+    let nz0 = value(&rows[0], 3);
+    let v = 0.4 * 340.294 / 0.3048;
+    let by_hand = -(v / (9.80665 / 0.3048)) * -0.09072706149497399 * -1f64.to_radians();
+    assert!((nz0 - by_hand).abs() < 1e-5 * by_hand.abs(), "{nz0} vs {by_hand}");
 }
 
 #[test]
