@@ -82,8 +82,9 @@ fn set_overrides_the_cg_and_misspelled_keys_are_caught() {
     ]);
     assert_eq!(code, 0);
     let el: f64 = csv_column(&csv, "elevator_deg")[0].parse().unwrap();
-    // A forward c.g. needs more nose-up (negative) elevator than the nominal −0.7586°.
-    assert!(el < -1.0, "{el}");
+    // A forward c.g. needs more nose-up (negative) elevator than the nominal −0.7586°
+    // (Table 3.6-3): −1.93094° at x_cg = 0.30 c̄ (ours; the book gives no 0.30 trim).
+    assert!((el + 1.930937).abs() < 5e-7, "{el}");
     let (code, _, err) = run(&[
         "trim",
         "aircraft/f16.toml",
@@ -159,8 +160,11 @@ fn turn_pull_up_and_linearize() {
     ]);
     assert_eq!(code, 0, "{err}");
     let n: f64 = csv_column(&csv, "load_factor")[0].parse().unwrap();
-    // Level balanced turn at 60°: n ≈ sec 60° = 2 (less the thrust's share of the lift).
-    assert!((n - 2.0).abs() < 0.05, "{n}");
+    // Level balanced turn at 60°: n ≈ sec 60° = 2 less the thrust's share of the lift
+    // (T sin α/W = 4407 sin 7.65°/20,500 = 0.0286) and the bank's tilt against the wind
+    // axes; the turn's kinematics are checked exactly in
+    // test_strength::left_and_right_turns_mirror_each_other_and_obey_the_euler_kinematics.
+    assert!((n - 1.957845).abs() < 5e-7, "{n}");
     let (code, csv, err) = run(&[
         "trim",
         "aircraft/f16.toml",
@@ -173,9 +177,14 @@ fn turn_pull_up_and_linearize() {
         "csv",
     ]);
     assert_eq!(code, 0, "{err}");
-    let q: f64 = csv_column(&csv, "q_deg_s")[0].parse().unwrap();
-    // Wings-level pull-up: q ≈ g (n − 1)/V = 32.17 · 2/400 rad/s = 9.2 deg/s (+ thrust share).
-    assert!((q - 9.2).abs() < 1.0, "{q}");
+    let col = |name: &str| -> f64 { csv_column(&csv, name)[0].parse().unwrap() };
+    // Wings-level pull-up, normal to the path: m V q = L + T sin α − W, so
+    // q = g (n − 1 + T sin α/W)/V with the model's g = 32.17 ft/s², W = 20,500 lbf.
+    let q = col("q_deg_s").to_radians();
+    assert!((col("load_factor") - 3.0).abs() < 1e-12);
+    let t_sin_a = col("thrust_lbf") * col("alpha_deg").to_radians().sin() / 20_500.0;
+    let by_hand = 32.17 * (col("load_factor") - 1.0 + t_sin_a) / 400.0;
+    assert!((q - by_hand).abs() < 1e-9, "{q} vs {by_hand}");
     let (code, out, err) = run(&[
         "trim",
         "aircraft/a4-skyhawk.toml",
@@ -227,8 +236,16 @@ fn engine_out_of_a_single_engine_fighter_cannot_hold_level_flight() {
         "csv",
     ]);
     assert_eq!(code, 0, "{err}");
-    let gamma: f64 = csv_column(&csv, "gamma_deg")[0].parse().unwrap();
-    assert!(gamma < -1.0, "{gamma}");
+    let col = |name: &str| -> f64 { csv_column(&csv, name)[0].parse().unwrap() };
+    // No thrust: along the path W sin γ = −D, normal to it L = W cos γ, with D = q̄ S C_D,
+    // L = q̄ S C_L, S = 300 ft², W = 20,500 lbf (Stevens & Lewis).
+    let (gamma, qbar) = (col("gamma_deg").to_radians(), col("qbar_lbf_ft2"));
+    assert_eq!(col("thrust_lbf"), 0.0);
+    let drag = qbar * 300.0 * col("cd");
+    assert!((gamma.sin() + drag / 20_500.0).abs() < 1e-9, "{gamma}");
+    assert!((qbar * 300.0 * col("cl") / 20_500.0 - gamma.cos()).abs() < 1e-9);
+    // S&L's L/D of about 9.7 at this α: a 5.87° glide.
+    assert!((gamma.to_degrees() + 5.8734).abs() < 5e-5, "{gamma}");
 }
 
 #[test]
