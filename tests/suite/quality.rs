@@ -9,7 +9,7 @@ use phugoid::aircraft;
 use phugoid::quality::criteria::{self, Bound};
 use phugoid::quality::{
     self, Assessment, Category, Class, CriterionResult, FlightData, FlightPhase, Level, Mission,
-    ModeData, Oscillation, Request, Standard, Status,
+    ModeData, Request, Standard, Status,
 };
 
 fn mission(class: Class, category: Category, phase: Option<FlightPhase>) -> Mission {
