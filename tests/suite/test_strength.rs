@@ -38,6 +38,23 @@ fn f16_climbs_and_descends_at_the_requested_flight_path_angle() {
     assert!(climb.evaluation.xdot[ALT] > 8.0); // 502 ft/s · sin 3° = 26.3 ft/s = 8.0 m/s
     assert!(descent.evaluation.xdot[ALT] < -8.0);
     assert!(climb.controls[0] > level.controls[0] && level.controls[0] > descent.controls[0]);
+    // The drag–thrust balance along the path (β = 0, wings level, thrust on the body x
+    // axis): T cos α = D + W sin γ, and normal to it L + T sin α = W cos γ, with the
+    // model's W = m g.
+    let weight = model.body.mass_kg * model.body.gravity_m_s2;
+    for (t, g) in [(&climb, 3.0_f64), (&level, 0.0), (&descent, -3.0)] {
+        let (e, gamma) = (&t.evaluation, g.to_radians());
+        let along = e.thrust_n * t.alpha_rad.cos() - e.drag_n - weight * gamma.sin();
+        let normal = e.lift_n + e.thrust_n * t.alpha_rad.sin() - weight * gamma.cos();
+        assert!(along.abs() < 1e-6 * weight, "{g}°: {along} N");
+        assert!(normal.abs() < 1e-6 * weight, "{g}°: {normal} N");
+    }
+    // Climbing 3° costs W sin 3° = 1073 lbf of thrust more than level flight.
+    let extra_lbf = (climb.evaluation.thrust_n * climb.alpha_rad.cos()
+        - climb.evaluation.drag_n
+        - (level.evaluation.thrust_n * level.alpha_rad.cos() - level.evaluation.drag_n))
+        / 4.448222;
+    assert!((extra_lbf - 20_500.0 * 3f64.to_radians().sin()).abs() < 0.01, "{extra_lbf}");
 }
 
 #[test]
