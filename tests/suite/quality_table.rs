@@ -130,7 +130,8 @@ fn cap_floor(all: &[Row], cat: Category, level: Level) -> f64 {
 
 /// The measured data putting `x` on the row's quantity, the name the assessment reports it
 /// under, and whether `x` reaches the grading unchanged (so the boundary value itself can be
-/// tested). `None` for criteria this table test does not drive.
+/// tested; for T2 and τ_R, which the data carry as roots, because the round trip is exact at
+/// these boundaries). `None` for criteria this table test does not drive.
 fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Option<(FlightData, &'static str, bool)> {
     let mut d = blank();
     let exact = match row.crit.as_str() {
@@ -148,7 +149,7 @@ fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Opti
         }
         "T2_speed_divergence" => {
             d.speed_divergence = Some(std::f64::consts::LN_2 / x);
-            return Some((d, "T2_speed_divergence", false));
+            return Some((d, "T2_speed_divergence", true));
         }
         "zeta_sp" => {
             d.short_period = Ok(ModeData::Oscillatory { wn: 3.0, zeta: x });
@@ -201,11 +202,11 @@ fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Opti
         }
         "tau_R" => {
             d.roll_root = Ok(Some(-1.0 / x));
-            return Some((d, "tau_R", false));
+            return Some((d, "tau_R", true));
         }
         "T2_spiral" => {
             d.spiral_root = Ok(Some(std::f64::consts::LN_2 / x));
-            return Some((d, "T2_spiral", false));
+            return Some((d, "T2_spiral", true));
         }
         "zeta_RS_wn_RS" => {
             d.roll_spiral = Ok(Some(Oscillation {
@@ -233,11 +234,17 @@ fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Opti
     Some((d, "wn_sp", exact))
 }
 
-fn level_of(data: &FlightData, mission: &Mission, quantity: &str) -> Level {
+fn graded(data: &FlightData, mission: &Mission, quantity: &str) -> (Level, Option<f64>) {
     let a = assess(data, mission);
     let c = a.criteria.iter().find(|c| c.quantity == quantity).unwrap();
-    c.level
-        .unwrap_or_else(|| panic!("{quantity} not graded: {:?}", c.status))
+    let level = c
+        .level
+        .unwrap_or_else(|| panic!("{quantity} not graded: {:?}", c.status));
+    (level, c.measured)
+}
+
+fn level_of(data: &FlightData, mission: &Mission, quantity: &str) -> Level {
+    graded(data, mission, quantity).0
 }
 
 /// Whether a boundary value belongs to its Level. The table marks 3.2.1.1 "at least"; the
@@ -279,8 +286,11 @@ fn every_numeric_8785c_boundary_grades_as_the_standard_says() {
                     assert!(l_in <= row.level, "{ctx}: inside graded {l_in:?}");
                     assert!(l_out > row.level, "{ctx}: outside graded {l_out:?}");
                     if exact {
+                        // T2 = ln 2/(ln 2/T2) and τ = −1/(−1/τ) round-trip exactly for
+                        // these boundaries: the graded value is the boundary itself.
                         let (on, ..) = at(b).unwrap();
-                        let l_on = level_of(&on, &mission, q);
+                        let (l_on, measured) = graded(&on, &mission, q);
+                        assert_eq!(measured, Some(b), "{ctx}");
                         assert_eq!(
                             l_on <= row.level,
                             !strict(row),
