@@ -306,28 +306,11 @@ fn step_elevator_steady_state() {
     // Δu = −63.72 ft/s: ten times the printed −6.37, which the book computed from the
     // misprinted 44.2(s + 0.820) (44.2 × 0.820/0.0993 × −0.01745 = −6.37). The polynomial's
     // own constant 363 gives −63.8.
+    // (363/0.0993 × −0.01745 = −63.8: the book's arithmetic, in docs/validation.md.)
     assert_printed("u_ss / 10 (misprint)", u / 10.0, "-6.37", 0.0);
-    assert_printed(
-        "u_ss from the printed 363",
-        363.0 / 0.0993 * -0.01745,
-        "-63.8",
-        0.0,
-    );
     // α = 0.02297 and θ = 0.02840 against the printed 0.0231 and 0.0282: the book evaluated
-    // the limits with its rounded factors; redoing its arithmetic reproduces its numbers:
-    assert_printed(
-        "book's alpha arithmetic",
-        12.8 * (0.0076f64.powi(2) + 0.101f64.powi(2)) / 0.0993 * 0.01745,
-        "0.0231",
-        0.0,
-    );
-    assert_printed(
-        "book's theta arithmetic",
-        12.8 * 0.877 * 0.0143 / 0.0993 * 0.01745,
-        "0.0282",
-        0.0,
-    );
-    // and the propagated rounding of those factors (0.101² ± 1 %, 12.8 ± 0.4 %, …) covers
+    // the limits with its rounded factors (redoing its arithmetic reproduces its numbers:
+    // docs/validation.md, "steady states"), and the propagated rounding of those factors (0.101² ± 1 %, 12.8 ± 0.4 %, …) covers
     // ours: allow 1 % of the value.
     assert_printed("alpha_ss", alpha, "0.0231", 0.01 * 0.0231);
     assert_printed("theta_ss", theta, "0.0282", 0.01 * 0.0282);
@@ -344,12 +327,6 @@ fn step_elevator_steady_state() {
     let gamma = steady(&gset, "elevator", de)[0].unwrap();
     assert!((gamma - (theta - alpha)).abs() < 1e-12);
     assert_printed("gamma_ss (deg)", gamma / DEG, "0.312", 0.0);
-    assert_printed(
-        "book's gamma arithmetic (deg)",
-        (0.0282f64 - 0.0231) / DEG,
-        "0.292",
-        0.0,
-    );
 }
 
 #[test]
