@@ -4,7 +4,8 @@
 //! unstable phugoid T2, the 1797A CAP arm, the Category B Dutch-roll ω_n floor).
 
 use phugoid::quality::{
-    Category, Class, FlightData, Level, Mission, ModeData, Oscillation, Standard, assess,
+    Category, Class, FlightData, FlightPhase, Level, Mission, ModeData, Oscillation, Standard,
+    Status, assess,
 };
 
 fn none<T>() -> Result<T, String> {
@@ -184,4 +185,144 @@ fn flight_path_slope_is_gamma_over_speed_in_the_pitch_control_steady_state() {
     let by_hand = 0.15 / (2.0 * 0.3048 / knot);
     assert!((slope - by_hand).abs() < 1e-12, "{slope} vs {by_hand}");
     assert!((by_hand - 0.1265857).abs() < 5e-8);
+}
+
+/// The assessment's row for `quantity`.
+fn row_of(data: &FlightData, m: &Mission, quantity: &str) -> phugoid::quality::CriterionResult {
+    let a = assess(data, m);
+    a.criteria
+        .into_iter()
+        .find(|c| c.quantity == quantity)
+        .unwrap_or_else(|| panic!("no criterion {quantity}"))
+}
+
+#[test]
+fn two_real_short_period_roots_are_graded_by_their_equivalent_damping() {
+    // (s − λ1)(s − λ2) = s² + 2ζω s + ω²: ζ = −(λ1 + λ2)/(2√(λ1 λ2)). λ = −1, −4: ζ = 5/4 =
+    // 1.25, inside Table IV's Level 1 band (0.35–1.30, Category A); λ = −1, −9: ζ = 10/6 =
+    // 1.667, Level 2 (≤ 2.00); an unstable real root is worse than Level 3.
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    let zeta_of = |roots: Vec<f64>, d: &mut FlightData| {
+        d.short_period = Ok(ModeData::Real { roots });
+        row_of(d, &m, "zeta_sp")
+    };
+    let r = zeta_of(vec![-1.0, -4.0], &mut d);
+    assert_eq!(r.measured, Some(1.25));
+    assert_eq!(r.level, Some(Level::One));
+    let r = zeta_of(vec![-9.0, -1.0], &mut d);
+    assert!((r.measured.unwrap() - 10.0 / 6.0).abs() < 1e-15);
+    assert_eq!(r.level, Some(Level::Two));
+    for roots in [vec![0.5, -3.0], vec![-3.0, 0.5], vec![-1.0, -2.0, -3.0]] {
+        let r = zeta_of(roots.clone(), &mut d);
+        assert_eq!(r.level, Some(Level::WorseThanThree), "{roots:?}");
+        assert_eq!(r.measured, None);
+    }
+}
+
+#[test]
+fn the_1797a_extends_the_co_ga_dutch_roll_row_to_other_category_a_phases() {
+    // Durham Table 11.2 (1797A, unverified): the Class IV CO/GA row (ζ_d > 0.4, ω_nd > 1.0)
+    // also applies in RR, TF, RC, FF and AS; 8785C applies it in CO and GA only. ζ_d = 0.3
+    // is then Level 2 under 1797A and Level 1 under 8785C (> 0.19), in each of those phases.
+    let mut d = blank();
+    d.dutch_roll = Ok(Some(Oscillation { wn: 2.0, zeta: 0.3 }));
+    let at = |standard, class, phase| {
+        let m = Mission {
+            standard,
+            class,
+            category: Category::A,
+            phase: Some(phase),
+        };
+        row_of(&d, &m, "zeta_d").level.unwrap()
+    };
+    use FlightPhase::*;
+    for phase in [Rr, Tf, Rc, Ff, As] {
+        assert_eq!(at(Standard::Mil1797A, Class::IV, phase), Level::Two, "{phase:?}");
+        assert_eq!(at(Standard::Mil8785C, Class::IV, phase), Level::One, "{phase:?}");
+    }
+    // Not for the other Category A phases, nor for other classes.
+    for phase in [Wd, Ar] {
+        assert_eq!(at(Standard::Mil1797A, Class::IV, phase), Level::One, "{phase:?}");
+    }
+    assert_eq!(at(Standard::Mil1797A, Class::I, Tf), Level::One);
+    assert_eq!(at(Standard::Mil1797A, Class::IV, Co), Level::Two);
+    assert_eq!(at(Standard::Mil8785C, Class::IV, Co), Level::Two);
+}
+
+#[test]
+fn the_1797a_cap_chart_needs_n_alpha_and_an_oscillatory_short_period() {
+    let m = mission(Standard::Mil1797A, Class::IV, Category::A);
+    let mut d = blank();
+    d.short_period = Ok(ModeData::Oscillatory { wn: 3.0, zeta: 0.5 });
+    d.n_alpha = Err("no airspeed".into());
+    let r = row_of(&d, &m, "CAP");
+    assert!(
+        matches!(&r.status, Status::InsufficientData(w) if w == "no airspeed"),
+        "{r:?}"
+    );
+    d.short_period = Ok(ModeData::Real {
+        roots: vec![-1.0, -4.0],
+    });
+    d.n_alpha = Ok(20.0);
+    let r = row_of(&d, &m, "CAP");
+    assert!(
+        matches!(&r.status, Status::InsufficientData(w) if w.contains("oscillatory")),
+        "{r:?}"
+    );
+}
+
+#[test]
+fn unstable_roll_stable_spiral_and_category_a_roll_spiral() {
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    // An unstable roll root is worse than Level 3 (no τ_R).
+    d.roll_root = Ok(Some(0.5));
+    let r = row_of(&d, &m, "tau_R");
+    assert_eq!((r.level, r.measured), (Some(Level::WorseThanThree), None));
+    // A stable spiral is Level 1 whatever its root; a neutral one (λ = 0) too.
+    for root in [-0.01, -2.0, 0.0] {
+        d.spiral_root = Ok(Some(root));
+        let r = row_of(&d, &m, "T2_spiral");
+        assert_eq!((r.level, r.measured), (Some(Level::One), None), "{root}");
+    }
+    // A slowly divergent spiral, T2 = 30 s > 12 s: Level 1, margin 18 s.
+    d.spiral_root = Ok(Some(std::f64::consts::LN_2 / 30.0));
+    let r = row_of(&d, &m, "T2_spiral");
+    assert_eq!(r.level, Some(Level::One));
+    assert!((r.margin.unwrap() - 18.0).abs() < 1e-9);
+    // A coupled roll–spiral oscillation is not permitted in Category A, whatever its
+    // damping; in Category B, ζω = 0.6 > 0.5 is Level 1.
+    d.roll_spiral = Ok(Some(Oscillation { wn: 2.0, zeta: 0.3 }));
+    let r = row_of(&d, &m, "zeta_RS_wn_RS");
+    assert_eq!(r.level, Some(Level::WorseThanThree));
+    assert_eq!(r.measured, Some(0.6));
+    let b = mission(Standard::Mil8785C, Class::IV, Category::B);
+    assert_eq!(row_of(&d, &b, "zeta_RS_wn_RS").level, Some(Level::One));
+    // With a coupled roll–spiral, τ_R and the spiral T2 are not applicable.
+    d.roll_root = Ok(None);
+    d.spiral_root = Ok(None);
+    for q in ["tau_R", "T2_spiral"] {
+        assert!(matches!(row_of(&d, &b, q).status, Status::NotApplicable(_)), "{q}");
+    }
+}
+
+#[test]
+fn roll_rate_oscillation_below_the_level_2_ratio_says_so() {
+    // 3.3.2.2 has no Level 3 value: p_min/p_peak 0.2 (< 0.25, Category A) is Level 3 with a
+    // note; 0.3 is Level 2 without it.
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    d.step_roll = Ok(phugoid::quality::StepRoll {
+        p_min_over_p_peak: 0.2,
+    });
+    let r = row_of(&d, &m, "p_min_over_p_peak");
+    assert_eq!(r.level, Some(Level::Three));
+    assert!(r.note.contains("below the Level 2 ratio"), "{}", r.note);
+    d.step_roll = Ok(phugoid::quality::StepRoll {
+        p_min_over_p_peak: 0.3,
+    });
+    let r = row_of(&d, &m, "p_min_over_p_peak");
+    assert_eq!(r.level, Some(Level::Two));
+    assert!(!r.note.contains("below the Level 2 ratio"), "{}", r.note);
 }
