@@ -105,6 +105,9 @@ impl Spec {
     }
 }
 
+/// Table VI note: "a ζ_d of 0.7 is the maximum required for Class III".
+const CLASS_III_ZETA_D_MAX_REQUIRED: f64 = 0.7;
+
 fn t2_of(root: f64) -> f64 {
     std::f64::consts::LN_2 / root
 }
@@ -392,12 +395,7 @@ pub fn assess(data: &FlightData, mission: &Mission) -> Assessment {
             minima
         };
         let dr = &data.dutch_roll;
-        let zeta_cap = if class == Class::III {
-            0.7
-        } else {
-            f64::INFINITY
-        };
-        let zeta_b = minima.map(|m| Bound::exceeds(m.zeta.min(zeta_cap)));
+        let zeta_b = minima.map(|m| Bound::exceeds(m.zeta));
         let wn_b = minima.map(|m| Bound::exceeds(m.wn));
         let s_zeta = Spec::new(
             "3.3.1.1",
@@ -456,7 +454,21 @@ pub fn assess(data: &FlightData, mission: &Mission) -> Assessment {
                         ""
                     },
                 ));
-                out.push(s_zw.graded(osc.zeta_wn(), zw_b, format!("{note}; trigger and increment per 8785C (ω² |φ/β|, 0.014/0.009/0.005), not Durham Table 11.2's ω|φ/β| and 0.004")));
+                let note = format!("{note}; trigger and increment per 8785C (ω² |φ/β|, 0.014/0.009/0.005), not Durham Table 11.2's ω|φ/β| and 0.004");
+                // Table VI: "the governing damping requirement is that yielding the larger
+                // value of ζ_d, except that a ζ_d of 0.7 is the maximum required for Class
+                // III" — the ζ_d ω_nd minimum asks ζ_d ≥ (ζω)_min/ω_nd, which a Class III
+                // Dutch roll with ζ_d ≥ 0.7 meets at every Level.
+                let mut r = s_zw.graded(osc.zeta_wn(), zw_b, note);
+                if class == Class::III
+                    && osc.zeta >= CLASS_III_ZETA_D_MAX_REQUIRED
+                    && r.level != Some(Level::One)
+                {
+                    r.level = Some(Level::One);
+                    r.margin = None;
+                    r.note += "; Class III: ζ_d ≥ 0.7 meets it (Table VI note)";
+                }
+                out.push(r);
                 out.push(s_wn.graded(
                     osc.wn,
                     wn_b,

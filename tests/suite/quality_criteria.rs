@@ -326,3 +326,28 @@ fn roll_rate_oscillation_below_the_level_2_ratio_says_so() {
     assert_eq!(r.level, Some(Level::Two));
     assert!(!r.note.contains("below the Level 2 ratio"), "{}", r.note);
 }
+
+#[test]
+fn class_iii_needs_no_more_than_0_7_dutch_roll_damping() {
+    // Table VI note: "the governing damping requirement is that yielding the larger value of
+    // ζ_d, except that a ζ_d of 0.7 is the maximum required for Class III". ω_nd = 0.45,
+    // ζ_d = 0.75: ζω = 0.3375 < 0.35 (Category A Level 1) would ask ζ_d ≥ 0.35/0.45 = 0.78;
+    // Class III needs only 0.7, so Level 1; Class IV, Level 2. At ζ_d = 0.69, Level 2 for both.
+    let mut d = blank();
+    let level = |d: &FlightData, class| {
+        row_of(d, &mission(Standard::Mil8785C, class, Category::A), "zeta_d_wn_d")
+            .level
+            .unwrap()
+    };
+    d.dutch_roll = Ok(Some(Oscillation {
+        wn: 0.45,
+        zeta: 0.75,
+    }));
+    assert_eq!(level(&d, Class::III), Level::One);
+    assert_eq!(level(&d, Class::IV), Level::Two);
+    d.dutch_roll = Ok(Some(Oscillation {
+        wn: 0.45,
+        zeta: 0.69,
+    }));
+    assert_eq!(level(&d, Class::III), Level::Two);
+}
