@@ -7,7 +7,9 @@
 //! and the margin — or why it could not be evaluated. Nothing passes silently.
 
 mod assess;
+
 pub mod criteria;
+pub mod equivalent;
 mod extract;
 
 pub use assess::assess;

@@ -14,6 +14,7 @@ mod derivatives_cli;
 mod design;
 mod eigen_clusters;
 mod eigen_large;
+mod equivalent;
 mod f16_check_case;
 mod fuzz;
 mod inertia_cli;

@@ -1,0 +1,221 @@
+//! The high-order responses an equivalent system is fitted to: q/δ and n_z/δ of a linear
+//! model on the frequency grid, the fixed phugoid factors, and the starting points taken
+//! from the model's dominant (non-phugoid) poles.
+
+use nalgebra::Complex;
+
+use super::{LoesError, Options};
+use crate::modes::{self, ModeKind, Root};
+use crate::state_space::StateSpace;
+use crate::transfer::{self, OutputContext, TransferFunction, freq};
+
+/// One high-order response on the fit grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Whether this is q/δ (else n_z/δ).
+    pub is_q: bool,
+    /// Input name.
+    pub input: String,
+    /// Output name.
+    pub output: String,
+    /// Frequencies (rad/s).
+    pub freq: Vec<f64>,
+    /// H(jω).
+    pub high: Vec<Complex<f64>>,
+    /// 20 log₁₀|H| (dB).
+    pub high_db: Vec<f64>,
+    /// ∠H unwrapped (deg).
+    pub high_deg: Vec<f64>,
+    /// The fixed low-frequency factor Π(jω − z_low)/Π(jω − λ_ph) at each frequency.
+    pub fixed: Vec<Complex<f64>>,
+    /// Sign of the fitted gain (±1), chosen by the fit.
+    pub sign: Complex<f64>,
+    /// Starting points (ω, ζ, 1/T_θ2).
+    pub starts: Vec<(f64, f64, f64)>,
+    /// Phugoid poles held fixed.
+    pub fixed_poles: Vec<Root>,
+    /// Poles of the high-order function.
+    pub poles: Vec<Root>,
+}
+
+/// Within this multiple of the largest |phugoid pole| a zero is a low-frequency zero.
+const LOW_ZERO_FACTOR: f64 = 3.0;
+
+fn near(a: Complex<f64>, set: &[Complex<f64>]) -> bool {
+    set.iter()
+        .any(|b| (a - b).norm() <= 1e-9 * (1.0 + b.norm()))
+}
+
+/// The responses from the transfer functions q/δ (and n_z/δ) and the phugoid poles of the
+/// model (held fixed; empty for none).
+pub fn targets(
+    q: &TransferFunction,
+    nz: Option<&TransferFunction>,
+    phugoid: &[Complex<f64>],
+    opts: &Options,
+) -> Result<Vec<Response>, LoesError> {
+    for f in std::iter::once(q).chain(nz) {
+        if let Some(why) = &f.identically_zero {
+            return Err(LoesError::NoPath {
+                input: f.input.name.clone(),
+                output: f.output.name.clone(),
+                why: why.clone(),
+            });
+        }
+    }
+    let grid = freq::log_grid(opts.freq_min, opts.freq_max, opts.points)
+        .map_err(|e| LoesError::Band(format!("--frequencies/--points: {e}")))?;
+    let (wlo, whi) = (opts.freq_min, opts.freq_max);
+    let ph_max = phugoid.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    let low = |f: &TransferFunction| -> Vec<Complex<f64>> {
+        let mut z: Vec<Complex<f64>> = f
+            .zeros
+            .iter()
+            .map(|r| r.complex())
+            .filter(|z| !phugoid.is_empty() && z.norm() <= LOW_ZERO_FACTOR * ph_max)
+            .collect();
+        z.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        z.truncate(phugoid.len());
+        z
+    };
+    // Starts from the non-phugoid poles of q/δ.
+    let poles: Vec<Complex<f64>> = q
+        .poles
+        .iter()
+        .map(|r| r.complex())
+        .filter(|p| !near(*p, phugoid) && p.norm() > 0.0)
+        .collect();
+    let q_low = low(q);
+    let airframe_zero = q
+        .zeros
+        .iter()
+        .map(|r| r.complex())
+        .filter(|z| !near(*z, &q_low) && z.im == 0.0 && z.re < 0.0)
+        .map(|z| -z.re)
+        .fold(None, |a: Option<f64>, x| Some(a.map_or(x, |a| a.min(x))));
+    let mut pairs: Vec<(f64, f64)> = poles
+        .iter()
+        .filter(|p| p.im > 0.0)
+        .map(|p| (p.norm(), -p.re / p.norm()))
+        .collect();
+    let mut reals: Vec<f64> = poles.iter().filter(|p| p.im == 0.0).map(|p| p.re).collect();
+    reals.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+    for w in reals.windows(2) {
+        let wn = (w[0] * w[1]).abs().sqrt();
+        if w[0] * w[1] > 0.0 {
+            pairs.push((wn, -(w[0] + w[1]) / (2.0 * wn)));
+        }
+    }
+    let in_band: Vec<(f64, f64)> = pairs
+        .iter()
+        .copied()
+        .filter(|(w, _)| *w >= wlo && *w <= whi)
+        .collect();
+    if in_band.is_empty() {
+        let mags: Vec<String> = poles.iter().map(|p| format!("{:.4}", p.norm())).collect();
+        return Err(LoesError::Band(format!(
+            "the frequency range {wlo}-{whi} rad/s holds no short-period dynamics of {}/{}: \
+             the model's poles (phugoid excluded) have |lambda| = {} rad/s; choose a range \
+             that contains the short period",
+            q.output.name,
+            q.input.name,
+            if mags.is_empty() {
+                "none".to_string()
+            } else {
+                mags.join(", ")
+            }
+        )));
+    }
+    let mut starts: Vec<(f64, f64, f64)> = in_band
+        .iter()
+        .map(|&(w, z)| (w, z.clamp(-0.5, 5.0), airframe_zero.unwrap_or(w / 2.0)))
+        .collect();
+    let centre = (wlo * whi).sqrt();
+    starts.push((centre, 0.7, airframe_zero.unwrap_or(centre / 2.0)));
+    starts.truncate(6);
+
+    let fixed_poles: Vec<Root> = phugoid.iter().map(|&p| Root::from(p)).collect();
+    let make = |f: &TransferFunction, is_q: bool| -> Result<Response, LoesError> {
+        let lz = low(f);
+        let bode = freq::bode(f, &grid)?;
+        let fixed = grid
+            .iter()
+            .map(|&w| {
+                let s = Complex::new(0.0, w);
+                let n: Complex<f64> = lz.iter().map(|z| s - z).product();
+                let d: Complex<f64> = phugoid.iter().map(|p| s - p).product();
+                n / d
+            })
+            .collect();
+        Ok(Response {
+            is_q,
+            input: f.input.name.clone(),
+            output: f.output.name.clone(),
+            freq: grid.clone(),
+            high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
+            high_db: bode.mag_db,
+            high_deg: bode.phase_deg,
+            fixed,
+            sign: Complex::new(1.0, 0.0),
+            starts: starts.clone(),
+            fixed_poles: fixed_poles.clone(),
+            poles: f.poles.clone(),
+        })
+    };
+    let mut out = vec![make(q, true)?];
+    if let Some(nz) = nz {
+        out.push(make(nz, false)?);
+    }
+    Ok(out)
+}
+
+/// The responses of a model (time in s) from `input` to q, and to n_z when `with_nz`, with
+/// the model's phugoid held fixed; `ctx` gives the airspeed and g for n_z.
+pub fn pitch_targets(
+    ss: &StateSpace,
+    input: &str,
+    ctx: &OutputContext,
+    with_nz: bool,
+    opts: &Options,
+) -> Result<Vec<Response>, LoesError> {
+    let (q, nz, phugoid) = pitch_functions(ss, input, ctx, with_nz)?;
+    targets(&q, nz.as_ref(), &phugoid, opts)
+}
+
+/// q/δ, n_z/δ (when `with_nz`) and the phugoid poles of a model.
+pub fn pitch_functions(
+    ss: &StateSpace,
+    input: &str,
+    ctx: &OutputContext,
+    with_nz: bool,
+) -> Result<
+    (
+        TransferFunction,
+        Option<TransferFunction>,
+        Vec<Complex<f64>>,
+    ),
+    LoesError,
+> {
+    if ss.time_unit != "s" {
+        return Err(LoesError::Invalid(format!(
+            "the {} model's time is in {}: an equivalent system needs a dimensional model",
+            ss.name, ss.time_unit
+        )));
+    }
+    let j = transfer::select_inputs(ss, &[input.to_string()])?[0];
+    let mut outputs = vec![transfer::output(ss, "q", ctx)?];
+    if with_nz {
+        outputs.push(transfer::output(ss, "nz", ctx)?);
+    }
+    let set = transfer::transfer_functions(ss, &[j], &outputs, &transfer::Options::default())?;
+    let analysis = modes::analyze(ss).map_err(transfer::TransferError::from)?;
+    let phugoid: Vec<Complex<f64>> = analysis
+        .modes
+        .iter()
+        .filter(|m| matches!(m.kind, ModeKind::Phugoid | ModeKind::PhugoidReal))
+        .flat_map(|m| m.roots.iter().map(|&i| analysis.eigenvalues[i].complex()))
+        .collect();
+    let mut functions = set.functions.into_iter();
+    let q = functions.next().expect("one function per output");
+    Ok((q, functions.next(), phugoid))
+}
