@@ -49,6 +49,14 @@ pub struct FlyingQualitiesArgs {
     /// The augmented aircraft: control laws closed first (as on `phugoid modes`).
     #[command(flatten)]
     pub law: super::LawArgs,
+    /// Apply the short-period and time-delay requirements to the low-order equivalent system
+    /// fitted to q/δ (MIL-F-8785C 3.1.12; `phugoid equivalent-system`) instead of the
+    /// eigenvalues; the default whenever a law is closed.
+    #[arg(long)]
+    pub equivalent_system: bool,
+    /// The pilot's pitch input of the equivalent system.
+    #[arg(long, default_value = "elevator")]
+    pub equivalent_input: String,
     /// Output format.
     #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
     pub format: Format,
@@ -64,6 +72,8 @@ struct Json<'a> {
     source: Option<&'a str>,
     assessment: &'a Assessment,
     measured: &'a FlightData,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    equivalent_system: Option<&'a quality::equivalent::PitchFit>,
 }
 
 pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
@@ -83,6 +93,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         eprintln!("note: {}", n.describe(aircraft.units));
     }
     super::print_trim_warnings(&prepared);
+    let augmented = !super::law_sequence(&args.law, &args.file)?.is_empty();
     let prepared =
         super::with_feedback(&args.law, &args.file, &aircraft, prepared, UnitSystem::Si)?;
     let given = args
@@ -109,7 +120,23 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         airspeed_m_s,
     };
     let evaluation = quality::evaluate(&aircraft, &prepared.models, &request);
-    let (data, assessment) = (evaluation.data, evaluation.assessment);
+    let (mut data, mut assessment) = (evaluation.data, evaluation.assessment);
+    let mut loes = None;
+    if args.equivalent_system || augmented {
+        match equivalent(args, &aircraft, &prepared, airspeed_m_s) {
+            Ok((fit, ss)) => {
+                apply_equivalent(&mut data, &fit, airspeed_m_s);
+                assessment = quality::assess(&data, &request.mission);
+                loes = Some((fit, ss));
+            }
+            Err(f) if args.equivalent_system => return Err(f),
+            Err(f) => eprintln!(
+                "warning: no equivalent system ({}); the short-period criteria use the \
+                 eigenvalues of the augmented model",
+                f.message
+            ),
+        }
+    }
     if let Some(path) = &args.plot {
         let svg = phugoid::plot::flying_qualities_figure(&aircraft.name, &data, &assessment)
             .map_err(Failure::analysis)?;
@@ -120,7 +147,25 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
             let (mut t, notes) = phugoid::report::quality::assessment_display(&assessment);
             t.title = format!("{}: {}", aircraft.name, t.title);
             let overall = assessment.overall.map_or("none evaluated", Level::name);
-            let mut out = report::render_tables(&[t]);
+            let mut tables = vec![t];
+            if let Some((fit, ss)) = &loes {
+                let unit = ss
+                    .inputs
+                    .iter()
+                    .find(|s| s.name == fit.input)
+                    .map_or("1", |s| s.unit.as_str());
+                let mut p = super::equivalent_system::parameter_table(fit, unit);
+                p.title = format!(
+                    "low-order equivalent system of q/{} (the short-period and 3.5.3 rows use it)",
+                    fit.input
+                );
+                tables.push(p);
+                tables.push(super::equivalent_system::high_order_table(ss)?);
+            }
+            let mut out = report::render_tables(&tables);
+            if let Some((fit, _)) = &loes {
+                out.push_str(&super::equivalent_system::summary(fit));
+            }
             for n in notes {
                 out.push_str(&n);
                 out.push('\n');
@@ -137,6 +182,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
             source: aircraft.source.as_deref(),
             assessment: &assessment,
             measured: &data,
+            equivalent_system: loes.as_ref().map(|(f, _)| f),
         })
         .map_err(Failure::analysis)?,
     };
@@ -164,4 +210,57 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         }
     }
     Ok(output)
+}
+
+/// The pitch equivalent system of the longitudinal model (q alone, default band).
+fn equivalent(
+    args: &FlyingQualitiesArgs,
+    aircraft: &phugoid::aircraft::Aircraft,
+    prepared: &phugoid::flight_condition::PreparedModels,
+    airspeed_m_s: Option<f64>,
+) -> Result<
+    (
+        quality::equivalent::PitchFit,
+        phugoid::state_space::StateSpace,
+    ),
+    Failure,
+> {
+    use super::equivalent_system::{fit, pitch_model};
+    let ss = pitch_model(&prepared.models, &args.equivalent_input)?;
+    let opts = quality::equivalent::Options::default();
+    let f = fit(
+        aircraft,
+        ss,
+        UnitSystem::Si,
+        airspeed_m_s,
+        &args.equivalent_input,
+        false,
+        &opts,
+    )?;
+    Ok((f, ss.clone()))
+}
+
+/// The short-period parameters, 1/T_θ2, n/α = (V/g)(1/T_θ2) and the equivalent delay of
+/// the fit in place of the eigenvalue-based ones (MIL-F-8785C 3.1.12; the n/α identity of
+/// /work/shared/reference/flying-qualities.md §2.3, 1797A form).
+fn apply_equivalent(
+    data: &mut FlightData,
+    fit: &quality::equivalent::PitchFit,
+    airspeed_m_s: Option<f64>,
+) {
+    let p = &fit.parameters;
+    data.short_period = Ok(quality::ModeData::Oscillatory {
+        wn: p.wn_sp,
+        zeta: p.zeta_sp,
+    });
+    data.one_over_t_theta2 = Ok(p.one_over_t_theta2);
+    if let Some(v) = airspeed_m_s {
+        data.n_alpha = Ok(v / phugoid::units::G0 * p.one_over_t_theta2);
+        data.n_alpha_method = format!(
+            "equivalent system: n/alpha = (V/g)(1/T_theta2) with the fitted 1/T_theta2 \
+             (mismatch {})",
+            phugoid::units::format_number(fit.mismatch)
+        );
+    }
+    data.time_delay_s = Some(p.tau_theta_s);
 }

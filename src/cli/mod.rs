@@ -24,6 +24,7 @@ use phugoid::units::{Dimension, Quantity, UnitSystem, ValueList};
 mod allocate;
 mod completions;
 mod design;
+mod equivalent_system;
 mod flying_qualities;
 mod inertia;
 mod init;
@@ -114,8 +115,24 @@ enum Command {
         phugoid flying-qualities aircraft/m2-f2.toml --class IV --category B --airspeed 450\n      \
             a state-space file (airspeed needed for n/alpha)\n  \
         phugoid flying-qualities aircraft/a4-skyhawk.toml --class IV --phase GA --require-level 1 --format csv\n      \
-            for CI: exit code 1 when any criterion is worse than Level 1")]
+            for CI: exit code 1 when any criterion is worse than Level 1\n  \
+        phugoid flying-qualities aircraft/a4-skyhawk.toml --class IV --phase GA --feedback elevator=0.222*q --actuator elevator=0.05s\n      \
+            the augmented A-4: short period, CAP and 3.5.3 time delay from the fitted equivalent system")]
     FlyingQualities(FlyingQualitiesArgs),
+    /// Low-order equivalent system of the pitch response (MIL-F-8785C 3.1.12, Durham §11.1.2): omega_sp, zeta_sp, K_theta, 1/T_theta2 and the equivalent time delay fitted to q (and n_z) of the augmented aircraft, with the mismatch and sensitivities.
+    #[command(
+        name = "equivalent-system",
+        after_help = "Examples:\n  \
+        phugoid equivalent-system aircraft/a4-skyhawk.toml\n      \
+            the bare airframe: its own short period and q zero, tau = 0, mismatch 0\n  \
+        phugoid equivalent-system aircraft/a4-skyhawk.toml --feedback elevator=0.222*q --actuator elevator=0.05s\n      \
+            the A-4 pitch damper (Durham §12.2.2) with a 20 rad/s actuator: equivalent delay and mismatch\n  \
+        phugoid equivalent-system aircraft/a4-skyhawk.toml --feedback elevator=0.222*q --actuator elevator=0.05s --fit q,nz --format csv\n      \
+            q and n_z fitted together: quantity, unit, value, fixed, mismatch_rise_plus_10pct, ...\n  \
+        phugoid equivalent-system aircraft/a4-skyhawk.toml --feedback elevator=0.222*q --actuator elevator=0.05s --fix-t-theta2 --format json\n      \
+            1/T_theta2 held at the airframe's value; every result as JSON (docs/output.md)"
+    )]
+    EquivalentSystem(equivalent_system::EquivalentSystemArgs),
     /// Transfer functions, zeros, steady states, Bode, margins, time responses (Durham §9.5, §10.1.5, §10.2.5, app. D).
     #[command(after_help = "Examples:\n  \
         phugoid transfer aircraft/a4-skyhawk.toml --input throttle,elevator\n      \
@@ -544,6 +561,7 @@ pub fn run() -> i32 {
         Command::Linearize(args) => linearize::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::FlyingQualities(args) => flying_qualities::run(&args),
+        Command::EquivalentSystem(args) => equivalent_system::run(&args),
         Command::Transfer(args) => transfer::run(&args),
         Command::RootLocus(args) => root_locus::run(&args),
         Command::Design(args) => design::run(&args),

@@ -223,3 +223,124 @@ fn a_fit_that_hits_its_cap_reports_the_best_point() {
     assert!(fit.mismatch.is_finite());
     assert!(e.to_string().contains("best point wn_sp = "), "{e}");
 }
+
+/// The command line: the CSV of `equivalent-system` is the library's fit, and the errors
+/// exit with their kinds (2 input, 1 analysis).
+#[test]
+fn the_equivalent_system_command() {
+    use crate::common::run;
+    let damped = [
+        "--feedback",
+        "elevator=0.222*q",
+        "--actuator",
+        "elevator=0.05s",
+    ];
+    let mut args = vec!["equivalent-system", "aircraft/a4-skyhawk.toml"];
+    args.extend(damped);
+    args.extend(["--fit", "q,nz", "--format", "csv"]);
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("warning: mismatch 16.007"), "{err}");
+    let value = |q: &str| -> f64 {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("{q},")))
+            .unwrap();
+        line.split(',').nth(2).unwrap().parse().unwrap()
+    };
+    assert_eq!(
+        out.lines().next().unwrap(),
+        "quantity,unit,value,fixed,mismatch_rise_plus_10pct,mismatch_rise_minus_10pct"
+    );
+    // The numbers of the_damped_a4_agrees_with_scipy (scipy to 1e-4 relative).
+    for (q, scipy) in [
+        ("wn_sp", 4.256260159),
+        ("tau_theta_s", 0.06309711874),
+        ("mismatch", 16.00728871),
+    ] {
+        assert!((value(q) / scipy - 1.0).abs() <= 1e-4, "{q}: {}", value(q));
+    }
+    // A band without the short period: input error, exit 2.
+    let (code, _, err) = run(&[
+        "equivalent-system",
+        "aircraft/a4-skyhawk.toml",
+        "--freq-min",
+        "50",
+        "--freq-max",
+        "100",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("holds no short-period dynamics of q/elevator"),
+        "{err}"
+    );
+    // The iteration cap: exit 1 with the best point and its mismatch.
+    let mut args = vec![
+        "equivalent-system",
+        "aircraft/a4-skyhawk.toml",
+        "--max-iterations",
+        "1",
+    ];
+    args.extend(damped);
+    let (code, out, err) = run(&args);
+    assert_eq!((code, out.as_str()), (1, ""));
+    assert!(
+        err.contains("did not converge in 1 iterations: best point wn_sp = "),
+        "{err}"
+    );
+    assert!(err.contains("with mismatch "), "{err}");
+    // An input that is not there.
+    let (code, _, err) = run(&[
+        "equivalent-system",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "aileron",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("no model has a pitch rate state q and the input \"aileron\""),
+        "{err}"
+    );
+}
+
+/// `flying-qualities` of the augmented A-4 grades the fitted short period and the
+/// equivalent delay (3.5.3), not the eigenvalues.
+#[test]
+fn flying_qualities_of_the_augmented_aircraft_use_the_equivalent_system() {
+    use crate::common::run;
+    let (code, out, err) = run(&[
+        "flying-qualities",
+        "aircraft/a4-skyhawk.toml",
+        "--class",
+        "IV",
+        "--phase",
+        "GA",
+        "--feedback",
+        "elevator=0.222*q",
+        "--actuator",
+        "elevator=0.05s",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (ss, ctx) = a4_damped();
+    let opts = Options::default();
+    let t = equivalent::pitch_targets(&ss, "elevator", &ctx, false, &opts).unwrap();
+    let fit = equivalent::fit_pitch(&t, &opts).unwrap();
+    let row = |q: &str| -> Vec<String> {
+        let line = out
+            .lines()
+            .find(|l| l.split(',').nth(1) == Some(q))
+            .unwrap();
+        line.split(',').map(str::to_string).collect()
+    };
+    let measured = |q: &str| row(q)[3].parse::<f64>().unwrap();
+    assert!((measured("zeta_sp") - fit.parameters.zeta_sp).abs() <= 1e-12);
+    assert!((measured("wn_sp") - fit.parameters.wn_sp).abs() <= 1e-12);
+    assert!((measured("tau_e") - fit.parameters.tau_theta_s).abs() <= 1e-12);
+    // 0.046 s ≤ 0.10 s: Level 1 of Table XV.
+    assert_eq!(row("tau_e")[8], "1");
+    // The eigenvalues of the closed loop say ζ = 0.755; the fit 0.715.
+    let (_, zeta) = short_period(&ss);
+    assert!((zeta - 0.7549).abs() <= 5e-5, "{zeta}");
+}

@@ -46,6 +46,33 @@ fn near(a: Complex<f64>, set: &[Complex<f64>]) -> bool {
         .any(|b| (a - b).norm() <= 1e-9 * (1.0 + b.norm()))
 }
 
+/// The zeros of `f` held fixed with the phugoid: the smallest, within 3 |λ_ph| of the
+/// origin, at most as many as the phugoid has poles.
+fn low_zeros(f: &TransferFunction, phugoid: &[Complex<f64>]) -> Vec<Complex<f64>> {
+    let ph_max = phugoid.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    let mut z: Vec<Complex<f64>> = f
+        .zeros
+        .iter()
+        .map(|r| r.complex())
+        .filter(|z| !phugoid.is_empty() && z.norm() <= LOW_ZERO_FACTOR * ph_max)
+        .collect();
+    z.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+    z.truncate(phugoid.len());
+    z
+}
+
+/// 1/T_θ2 of q/δ: the smallest real left-half-plane zero that is not held with the phugoid
+/// (the airframe's value for a bare model; the starting value of the fit).
+pub fn one_over_t_theta2(q: &TransferFunction, phugoid: &[Complex<f64>]) -> Option<f64> {
+    let low = low_zeros(q, phugoid);
+    q.zeros
+        .iter()
+        .map(|r| r.complex())
+        .filter(|z| !near(*z, &low) && z.im == 0.0 && z.re < 0.0)
+        .map(|z| -z.re)
+        .fold(None, |a: Option<f64>, x| Some(a.map_or(x, |a| a.min(x))))
+}
+
 /// The responses from the transfer functions q/δ (and n_z/δ) and the phugoid poles of the
 /// model (held fixed; empty for none).
 pub fn targets(
@@ -66,18 +93,7 @@ pub fn targets(
     let grid = freq::log_grid(opts.freq_min, opts.freq_max, opts.points)
         .map_err(|e| LoesError::Band(format!("--frequencies/--points: {e}")))?;
     let (wlo, whi) = (opts.freq_min, opts.freq_max);
-    let ph_max = phugoid.iter().map(|p| p.norm()).fold(0.0, f64::max);
-    let low = |f: &TransferFunction| -> Vec<Complex<f64>> {
-        let mut z: Vec<Complex<f64>> = f
-            .zeros
-            .iter()
-            .map(|r| r.complex())
-            .filter(|z| !phugoid.is_empty() && z.norm() <= LOW_ZERO_FACTOR * ph_max)
-            .collect();
-        z.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
-        z.truncate(phugoid.len());
-        z
-    };
+    let low = |f: &TransferFunction| low_zeros(f, phugoid);
     // Starts from the non-phugoid poles of q/δ.
     let poles: Vec<Complex<f64>> = q
         .poles
@@ -85,14 +101,7 @@ pub fn targets(
         .map(|r| r.complex())
         .filter(|p| !near(*p, phugoid) && p.norm() > 0.0)
         .collect();
-    let q_low = low(q);
-    let airframe_zero = q
-        .zeros
-        .iter()
-        .map(|r| r.complex())
-        .filter(|z| !near(*z, &q_low) && z.im == 0.0 && z.re < 0.0)
-        .map(|z| -z.re)
-        .fold(None, |a: Option<f64>, x| Some(a.map_or(x, |a| a.min(x))));
+    let airframe_zero = one_over_t_theta2(q, phugoid);
     let mut pairs: Vec<(f64, f64)> = poles
         .iter()
         .filter(|p| p.im > 0.0)
@@ -112,7 +121,11 @@ pub fn targets(
         .filter(|(w, _)| *w >= wlo && *w <= whi)
         .collect();
     if in_band.is_empty() {
-        let mags: Vec<String> = poles.iter().map(|p| format!("{:.4}", p.norm())).collect();
+        let mags: Vec<String> = poles
+            .iter()
+            .filter(|p| p.im >= 0.0)
+            .map(|p| format!("{:.4}", p.norm()))
+            .collect();
         return Err(LoesError::Band(format!(
             "the frequency range {wlo}-{whi} rad/s holds no short-period dynamics of {}/{}: \
              the model's poles (phugoid excluded) have |lambda| = {} rad/s; choose a range \
