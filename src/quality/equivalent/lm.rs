@@ -1,6 +1,6 @@
 //! A bounded Levenberg–Marquardt least-squares minimizer of ½‖r(p)‖² (Marquardt 1963, with
 //! the diagonal scaling of Moré 1978), for the few parameters of an equivalent system:
-//! Jacobian by central differences, steps projected onto the bounds, parameters held at a
+//! Jacobian given by the caller or by central differences, steps projected onto the bounds, parameters held at a
 //! bound when the gradient pushes them out of it. Deterministic, with an iteration cap, and
 //! it says why it stopped.
 
@@ -58,10 +58,15 @@ pub struct Outcome {
     pub iterations: usize,
 }
 
+/// A Jacobian ∂r/∂p (rows residuals, columns parameters) written into the matrix.
+pub type Jacobian<'a> = &'a dyn Fn(&[f64], &mut DMatrix<f64>);
+
 /// Minimize ‖r(p)‖² from `p0` within `lower ≤ p ≤ upper`; `typical` sets the size of the
-/// difference steps of parameters near zero.
+/// difference steps of parameters near zero (and of the step and gradient tests); without
+/// `jacobian`, central differences.
 pub fn minimize<F>(
     residual: F,
+    jacobian: Option<Jacobian>,
     p0: &[f64],
     lower: &[f64],
     upper: &[f64],
@@ -96,16 +101,21 @@ where
                 iterations: it,
             };
         }
-        // Central differences.
-        for j in 0..n {
-            let h = 1e-6 * p[j].abs().max(typical[j]);
-            let mut q = p.clone();
-            q[j] = p[j] + h;
-            residual(&q, &mut rp);
-            q[j] = p[j] - h;
-            residual(&q, &mut rm);
-            for i in 0..m {
-                jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+        match jacobian {
+            Some(f) => f(&p, &mut jac),
+            None => {
+                // Central differences.
+                for j in 0..n {
+                    let h = 1e-6 * p[j].abs().max(typical[j]);
+                    let mut q = p.clone();
+                    q[j] = p[j] + h;
+                    residual(&q, &mut rp);
+                    q[j] = p[j] - h;
+                    residual(&q, &mut rm);
+                    for i in 0..m {
+                        jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+                    }
+                }
             }
         }
         let rv = DVector::from_column_slice(&r);
@@ -229,7 +239,7 @@ mod tests {
             r.clear();
             r.push(p[0] - 1.0);
         };
-        let o = minimize(f, &[3.0], &[2.0], &[5.0], &[1.0], 50);
+        let o = minimize(f, None, &[3.0], &[2.0], &[5.0], &[1.0], 50);
         assert_eq!(o.p[0], 2.0);
         assert!(o.stop.converged());
     }
@@ -241,7 +251,7 @@ mod tests {
             r.push(10.0 * (p[1] - p[0] * p[0]));
             r.push(1.0 - p[0]);
         };
-        let o = minimize(f, &[-1.2, 1.0], &[-5.0, -5.0], &[5.0, 5.0], &[1.0, 1.0], 1);
+        let o = minimize(f, None, &[-1.2, 1.0], &[-5.0, -5.0], &[5.0, 5.0], &[1.0, 1.0], 1);
         assert_eq!(o.stop, Stop::IterationLimit);
         assert!(!o.stop.converged());
     }

@@ -234,6 +234,42 @@ fn residuals(targets: &[Response], k: f64, p: &[f64; 7], out: &mut Vec<f64>) {
     }
 }
 
+/// ∂r/∂p of [`residuals`] for the parameters `free`, analytically: with R = H/L,
+/// ΔG = (20/ln 10) Re ln R and ΔΦ = (180/π)(Im ln R + ωτ), so ∂r/∂p = −∂ ln L/∂p, with
+/// ∂ ln L/∂ω = −(2ζs + 2ω)/D, ∂ ln L/∂ζ = −2ωs/D, ∂ ln L/∂(1/T_θ2) = 1/(s + 1/T_θ2),
+/// ∂ ln L/∂K_dB = ln 10/20; ∂ΔΦ/∂τ = (180/π) ω.
+fn jacobian(
+    targets: &[Response],
+    k: f64,
+    p: &[f64; 7],
+    free: &[usize],
+    out: &mut nalgebra::DMatrix<f64>,
+) {
+    let sk = k.sqrt();
+    let g = 20.0 / std::f64::consts::LN_10;
+    let deg = 180.0 / std::f64::consts::PI;
+    let mut row = 0;
+    for t in targets {
+        let (kj, tj) = if t.is_q { (2, 4) } else { (5, 6) };
+        for &w in &t.freq {
+            let s = Complex::new(0.0, w);
+            let den = s * s + 2.0 * p[1] * p[0] * s + p[0] * p[0];
+            for (c, &j) in free.iter().enumerate() {
+                let dl: Complex<f64> = match j {
+                    0 => -(2.0 * p[1] * s + 2.0 * p[0]) / den,
+                    1 => -(2.0 * p[0] * s) / den,
+                    3 if t.is_q => 1.0 / (s + p[3]),
+                    _ if j == kj => Complex::new(std::f64::consts::LN_10 / 20.0, 0.0),
+                    _ => Complex::new(0.0, 0.0),
+                };
+                out[(row, c)] = -g * dl.re;
+                out[(row + 1, c)] = if j == tj { sk * deg * w } else { -sk * deg * dl.im };
+            }
+            row += 2;
+        }
+    }
+}
+
 /// Mismatch (20/n) Σ r² of each response, for full parameters.
 fn mismatches(targets: &[Response], k: f64, p: &[f64; 7]) -> Vec<f64> {
     let mut r = Vec::new();
@@ -291,8 +327,12 @@ pub fn fit_pitch(targets: &[Response], opts: &Options) -> Result<PitchFit, LoesE
         };
         let tg = &targets;
         let res = |x: &[f64], out: &mut Vec<f64>| residuals(tg, k, &full(x), out);
+        let jac = |x: &[f64], out: &mut nalgebra::DMatrix<f64>| {
+            jacobian(tg, k, &full(x), &free, out)
+        };
         let o = lm::minimize(
             res,
+            Some(&jac),
             &pick(&p),
             &lower,
             &upper,
