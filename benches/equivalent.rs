@@ -14,7 +14,10 @@ fn main() {
     divan::main();
 }
 
-fn damped_a4() -> (phugoid::state_space::StateSpace, phugoid::transfer::OutputContext) {
+fn damped_a4() -> (
+    phugoid::state_space::StateSpace,
+    phugoid::transfer::OutputContext,
+) {
     let a4 = phugoid::aircraft::load(std::path::Path::new("aircraft/a4-skyhawk.toml")).unwrap();
     let si = ModelOptions {
         units: Some(UnitSystem::Si),

@@ -218,6 +218,7 @@ mod tests {
         };
         let o = minimize(
             f,
+            None,
             &[-1.2, 1.0],
             &[-5.0, -5.0],
             &[5.0, 5.0],
@@ -251,7 +252,15 @@ mod tests {
             r.push(10.0 * (p[1] - p[0] * p[0]));
             r.push(1.0 - p[0]);
         };
-        let o = minimize(f, None, &[-1.2, 1.0], &[-5.0, -5.0], &[5.0, 5.0], &[1.0, 1.0], 1);
+        let o = minimize(
+            f,
+            None,
+            &[-1.2, 1.0],
+            &[-5.0, -5.0],
+            &[5.0, 5.0],
+            &[1.0, 1.0],
+            1,
+        );
         assert_eq!(o.stop, Stop::IterationLimit);
         assert!(!o.stop.converged());
     }

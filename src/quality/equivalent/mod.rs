@@ -263,7 +263,11 @@ fn jacobian(
                     _ => Complex::new(0.0, 0.0),
                 };
                 out[(row, c)] = -g * dl.re;
-                out[(row + 1, c)] = if j == tj { sk * deg * w } else { -sk * deg * dl.im };
+                out[(row + 1, c)] = if j == tj {
+                    sk * deg * w
+                } else {
+                    -sk * deg * dl.im
+                };
             }
             row += 2;
         }
@@ -327,9 +331,8 @@ pub fn fit_pitch(targets: &[Response], opts: &Options) -> Result<PitchFit, LoesE
         };
         let tg = &targets;
         let res = |x: &[f64], out: &mut Vec<f64>| residuals(tg, k, &full(x), out);
-        let jac = |x: &[f64], out: &mut nalgebra::DMatrix<f64>| {
-            jacobian(tg, k, &full(x), &free, out)
-        };
+        let jac =
+            |x: &[f64], out: &mut nalgebra::DMatrix<f64>| jacobian(tg, k, &full(x), &free, out);
         let o = lm::minimize(
             res,
             Some(&jac),

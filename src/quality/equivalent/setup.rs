@@ -195,20 +195,20 @@ pub fn pitch_targets(
     targets(&q, nz.as_ref(), &phugoid, opts)
 }
 
+/// q/δ, n_z/δ (when asked for) and the phugoid poles of a model.
+pub type PitchFunctions = (
+    TransferFunction,
+    Option<TransferFunction>,
+    Vec<Complex<f64>>,
+);
+
 /// q/δ, n_z/δ (when `with_nz`) and the phugoid poles of a model.
 pub fn pitch_functions(
     ss: &StateSpace,
     input: &str,
     ctx: &OutputContext,
     with_nz: bool,
-) -> Result<
-    (
-        TransferFunction,
-        Option<TransferFunction>,
-        Vec<Complex<f64>>,
-    ),
-    LoesError,
-> {
+) -> Result<PitchFunctions, LoesError> {
     if ss.time_unit != "s" {
         return Err(LoesError::Invalid(format!(
             "the {} model's time is in {}: an equivalent system needs a dimensional model",
