@@ -37,6 +37,10 @@ pub struct EquivalentSystemArgs {
     /// Iteration cap of each start of the Levenberg–Marquardt fit.
     #[arg(long, default_value_t = 200)]
     max_iterations: usize,
+    /// Write an SVG figure: the high-order and fitted Bode magnitude and phase of each
+    /// response overlaid, the mismatch shaded between them.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<std::path::PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -101,7 +105,7 @@ pub fn fit(
     input: &str,
     with_nz: bool,
     opts: &Options,
-) -> Result<PitchFit, Failure> {
+) -> Result<(PitchFit, Vec<equivalent::Response>), Failure> {
     let v = airspeed_m_s.map(|v| units.value_from_si(v, Dimension::Speed));
     let ctx = phugoid::transfer::output_context(aircraft, units, v, None);
     let targets = equivalent::pitch_targets(ss, input, &ctx, with_nz, opts).map_err(Failure::of)?;
@@ -109,7 +113,40 @@ pub fn fit(
     for w in &fit.warnings {
         eprintln!("warning: {w}");
     }
-    Ok(fit)
+    Ok((fit, targets))
+}
+
+/// The overlay figure of a fit.
+fn figure(
+    aircraft: &str,
+    fit: &PitchFit,
+    targets: &[equivalent::Response],
+) -> Result<String, Failure> {
+    let curves = equivalent::overlay(targets, fit);
+    let overlays: Vec<phugoid::plot::Overlay> = targets
+        .iter()
+        .zip(curves)
+        .map(
+            |(t, [high_db, high_deg, fit_db, fit_deg])| phugoid::plot::Overlay {
+                label: format!("{}/{}", t.output, t.input),
+                freq: t.freq.clone(),
+                high_db,
+                high_deg,
+                fit_db,
+                fit_deg,
+                mismatch: if t.is_q {
+                    fit.mismatch_q
+                } else {
+                    fit.mismatch_nz.unwrap_or(fit.mismatch)
+                },
+            },
+        )
+        .collect();
+    phugoid::plot::equivalent_figure(
+        &format!("{aircraft}: high-order and equivalent system"),
+        &overlays,
+    )
+    .map_err(Failure::of)
 }
 
 pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
@@ -121,7 +158,7 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
         opts.fixed_one_over_t_theta2 = Some(airframe_zero(&args.model, &args.input)?);
     }
     let with_nz = args.fit == "q,nz";
-    let fit = fit(
+    let (fit, targets) = fit(
         &aircraft,
         ss,
         units,
@@ -130,6 +167,10 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
         with_nz,
         &opts,
     )?;
+    if let Some(path) = &args.plot {
+        let svg = figure(&aircraft.name, &fit, &targets)?;
+        super::output::write_file(path, svg.as_bytes(), true)?;
+    }
     let input_unit = ss
         .inputs
         .iter()

@@ -228,7 +228,7 @@ fn equivalent(
     use super::equivalent_system::{fit, pitch_model};
     let ss = pitch_model(&prepared.models, &args.equivalent_input)?;
     let opts = quality::equivalent::Options::default();
-    let f = fit(
+    let (f, _) = fit(
         aircraft,
         ss,
         UnitSystem::Si,

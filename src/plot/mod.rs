@@ -10,12 +10,14 @@ use plotters::prelude::*;
 use plotters::style::RGBColor;
 use thiserror::Error;
 
+pub mod equivalent;
 pub mod modes;
 pub mod orbital;
 pub mod quality;
 pub mod root_locus;
 pub mod transfer;
 
+pub use equivalent::{Overlay, equivalent_figure};
 pub use modes::{ModelPlot, modes_figure};
 pub use quality::flying_qualities_figure;
 pub use root_locus::root_locus_figure;

@@ -344,3 +344,48 @@ fn flying_qualities_of_the_augmented_aircraft_use_the_equivalent_system() {
     let (_, zeta) = short_period(&ss);
     assert!((zeta - 0.7549).abs() <= 5e-5, "{zeta}");
 }
+
+/// `--plot`: the high-order and fitted magnitude and phase of q and n_z, the band between.
+#[test]
+fn the_overlay_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("loes.svg");
+    let (code, _, err) = crate::common::run(&[
+        "equivalent-system",
+        "aircraft/a4-skyhawk.toml",
+        "--feedback",
+        "elevator=0.222*q",
+        "--actuator",
+        "elevator=0.05s",
+        "--fit",
+        "q,nz",
+        "--plot",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&file).unwrap();
+    let doc = roxmltree::Document::parse(&svg).expect("the SVG parses as XML");
+    let texts: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.is_element() && n.tag_name().name() == "text")
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect();
+    for needle in [
+        "q/elevator: magnitude (mismatch 5.813)",
+        "nz/elevator: magnitude (mismatch 10.194)",
+        "q/elevator: phase",
+        "high-order model",
+        "mismatch (difference)",
+    ] {
+        assert!(
+            texts.iter().any(|t| t.contains(needle)),
+            "{needle:?} not in {texts:#?}"
+        );
+    }
+    // Two shaded bands per response (magnitude and phase).
+    let polygons = doc
+        .descendants()
+        .filter(|n| n.is_element() && n.tag_name().name() == "polygon")
+        .count();
+    assert!(polygons >= 4, "{polygons} polygons");
+}
