@@ -289,6 +289,27 @@ fn the_equivalent_system_command() {
         "{err}"
     );
     assert!(err.contains("with mismatch "), "{err}");
+    // 1/T_θ2 held at the airframe's q/δe zero, 0.8109 1/s.
+    let mut args = vec![
+        "equivalent-system",
+        "aircraft/a4-skyhawk.toml",
+        "--fix-t-theta2",
+    ];
+    args.extend(damped);
+    args.extend(["--format", "csv"]);
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let row = out
+        .lines()
+        .find(|l| l.starts_with("one_over_t_theta2,"))
+        .unwrap();
+    let cells: Vec<&str> = row.split(',').collect();
+    assert_eq!(cells[3], "yes");
+    assert!(
+        (cells[2].parse::<f64>().unwrap() - 0.8109287822).abs() <= 1e-9,
+        "{row}"
+    );
+    assert_eq!(cells[4], "", "a held parameter has no sensitivity");
     // An input that is not there.
     let (code, _, err) = run(&[
         "equivalent-system",

@@ -494,3 +494,61 @@ pub fn overlay(targets: &[Response], fit: &PitchFit) -> Vec<[Vec<f64>; 4]> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn response(is_q: bool) -> Response {
+        let freq = vec![0.2, 0.7, 2.0, 5.0, 9.0];
+        let high = freq
+            .iter()
+            .map(|&w: &f64| Complex::from_polar(1.0 / (1.0 + w), -0.3 * w - 0.2))
+            .collect();
+        Response {
+            is_q,
+            input: "elevator".into(),
+            output: if is_q { "q" } else { "nz" }.into(),
+            freq: freq.clone(),
+            high,
+            high_db: vec![0.0; 5],
+            high_deg: vec![0.0; 5],
+            fixed: freq.iter().map(|&w| Complex::new(1.0, 0.1 * w)).collect(),
+            sign: Complex::new(-1.0, 0.0),
+            starts: Vec::new(),
+            fixed_poles: Vec::new(),
+            poles: Vec::new(),
+        }
+    }
+
+    /// The analytic Jacobian is the derivative of the residuals (central differences,
+    /// relative step 1e-6: agreement to 1e-6 of the largest entry).
+    #[test]
+    fn the_analytic_jacobian_matches_central_differences() {
+        let targets = [response(true), response(false)];
+        let p = [3.0, 0.5, 2.0, 0.8, 0.05, 40.0, 0.07];
+        let free: Vec<usize> = (0..7).collect();
+        let m = 4 * 5;
+        let mut jac = nalgebra::DMatrix::<f64>::zeros(m, 7);
+        jacobian(&targets, PHASE_WEIGHT, &p, &free, &mut jac);
+        let (mut rp, mut rm) = (Vec::new(), Vec::new());
+        let scale = jac.amax();
+        for j in 0..7 {
+            let h = 1e-6 * p[j].abs().max(1e-3);
+            let (mut a, mut b) = (p, p);
+            a[j] += h;
+            b[j] -= h;
+            residuals(&targets, PHASE_WEIGHT, &a, &mut rp);
+            residuals(&targets, PHASE_WEIGHT, &b, &mut rm);
+            for i in 0..m {
+                let fd = (rp[i] - rm[i]) / (2.0 * h);
+                assert!(
+                    (fd - jac[(i, j)]).abs() <= 1e-6 * scale,
+                    "row {i}, parameter {}: analytic {}, differences {fd}",
+                    NAMES[j],
+                    jac[(i, j)]
+                );
+            }
+        }
+    }
+}
