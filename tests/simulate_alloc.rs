@@ -79,3 +79,84 @@ fn integration_steps_do_not_allocate() {
         }
     }
 }
+
+#[test]
+fn closed_loop_steps_do_not_allocate() {
+    // The A-4 with a pitch damper through a washout and a rate- and position-limited
+    // actuator, and an elevator step: the law's states, measurements and commands live on
+    // the stack.
+    use phugoid::control::{Actuator, ActuatorLimits, Feedback, Filter, Law};
+    use phugoid::simulate::nonlinear::{NonlinearVehicle, flat_earth_start};
+    use phugoid::simulate::{ClosedLoopSystem, ControlSchedule, InputSignal, NonlinearLaw, Shape};
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/a4-skyhawk.toml");
+    let m = aircraft::load(&p).unwrap().nonlinear.unwrap();
+    let r = m.reference.as_ref().unwrap();
+    let t = phugoid::trim::trim(
+        &m,
+        &phugoid::trim::TrimSpec::level(r.airspeed_m_s, r.altitude_m),
+    )
+    .unwrap();
+    let law = Law {
+        feedback: vec![Feedback {
+            input: "elevator".into(),
+            output: "q".into(),
+            gain: 0.222,
+            filter: Some(Filter::washout(1.0)),
+        }],
+        actuators: vec![Actuator {
+            input: "elevator".into(),
+            time_constant: 0.05,
+            limits: ActuatorLimits {
+                position: Some((-0.2, 0.2)),
+                rate: Some(0.5),
+            },
+        }],
+        interconnects: vec![],
+    };
+    let names: Vec<String> = m.controls.iter().map(|c| c.name.clone()).collect();
+    let mut nl = NonlinearLaw::new(&[law], &names, phugoid::units::UnitSystem::Si).unwrap();
+    let v = NonlinearVehicle::new(&m);
+    let (ic, o) = flat_earth_start(&m, &t.state).unwrap();
+    let mut schedule = ControlSchedule::constant(&t.controls);
+    schedule.signals.push(InputSignal {
+        control: m.control_by_name("elevator").unwrap(),
+        amplitude: 0.3,
+        start_s: 0.0,
+        shape: Shape::Step,
+    });
+    let body = |piece: f64| {
+        RigidBodySystem::with_schedule(&v, o.earth, &o.atmosphere, o.wind, &schedule, piece, None)
+            .unwrap()
+    };
+    let b = body(1.0);
+    let mut x0 = b.initial_state(&ic).unwrap();
+    nl.set_reference(&b.kinematics(0.0, &x0).unwrap());
+    x0.extend(nl.initial_states(&t.controls));
+    let sys = ClosedLoopSystem::new(body(1.0), Some(&nl), &t.controls);
+    for integrator in [
+        Integrator::Rk4(Rk4Options {
+            step_s: 0.002,
+            ..Default::default()
+        }),
+        Integrator::Dopri5(Dopri5Options {
+            max_step_s: Some(0.002),
+            ..Default::default()
+        }),
+    ] {
+        let count = |duration: f64| {
+            let before = allocations();
+            let r = integrate(&sys, &integrator, 0.0, &x0, duration, duration, |_, _| {}).unwrap();
+            (allocations() - before, r.stats.steps)
+        };
+        count(0.1);
+        let (a1, s1) = count(1.0);
+        let (a2, s2) = count(2.0);
+        // The second run has at least 450 more steps (the first second holds the step's
+        // transient and its position stop).
+        assert!(s2 >= s1 + 450 && s1 >= 450, "{s1} {s2}");
+        assert_eq!(
+            a1, a2,
+            "{integrator:?}: closed-loop allocations grow with the steps"
+        );
+    }
+}

@@ -180,6 +180,10 @@ enum Command {
     #[command(after_help = "Examples:\n  \
         phugoid simulate aircraft/a4-skyhawk.toml --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 60s --dt 1s --no-ground\n      \
             the A-4 from its reference trim: a 1 deg elevator doublet and the phugoid after it\n  \
+        phugoid simulate aircraft/a4-skyhawk.toml --law pitch_damper --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 10s --no-ground\n      \
+            the same doublet with the file's pitch damper closed around the nonlinear model\n  \
+        phugoid simulate aircraft/a4-skyhawk.toml --feedback \"elevator = 0.222*q\" --actuator \"elevator=0.05s,rate=20deg/s\" --input \"elevator=doublet(5deg, at=1s, width=0.5s)\" --duration 4s --no-ground\n      \
+            the damper through a rate-limited actuator: each entry into and exit from the limit is a warning\n  \
         phugoid simulate aircraft/f16.toml --trim \"--speed 502ft/s --altitude 10000ft\" --integrator rk4 --step 0.008333s --input \"elevator=3211(0.5deg, at=1s, width=0.3s)\" --format csv\n      \
             the F-16 at 120 Hz fixed-step RK4 with a 3-2-1-1 elevator input, every signal as CSV\n  \
         phugoid simulate aircraft/nesc/sphere.toml --earth wgs84 --format csv > case1.csv\n      \
@@ -350,8 +354,10 @@ pub struct LawArgs {
     /// damper: --feedback "elevator = 0.222*q".
     #[arg(long, value_name = "LAW", allow_hyphen_values = true)]
     pub feedback: Vec<String>,
-    /// A first-order actuator 1/(T s + 1) on an input, INPUT=T (model time unit), e.g.
-    /// elevator=0.05s. Repeatable.
+    /// A first-order actuator 1/(T s + 1) on an input, INPUT=T (model time unit), with
+    /// optional limits ,min=LO,max=HI,rate=R (rad and rad/s unless a unit is given; applied
+    /// by closed-loop time responses and `simulate`), e.g. elevator=0.05s or
+    /// "elevator=0.05s,min=-25deg,max=15deg,rate=60deg/s". Repeatable.
     #[arg(long, value_name = "INPUT=T")]
     pub actuator: Vec<String>,
 }

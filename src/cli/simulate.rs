@@ -55,6 +55,8 @@ pub struct SimulateArgs {
     pub file: PathBuf,
     #[command(flatten)]
     pub trim: super::TrimOption,
+    #[command(flatten)]
+    pub law: super::LawArgs,
     /// Control input added to the trim controls: CONTROL=SHAPE(AMPLITUDE, at=T, width=W),
     /// SHAPE step, pulse, doublet, 3211 (3-2-1-1 multistep, unit width W) or ramp (with
     /// duration=D instead of width); `at` defaults to 0 s; a bare angle is in degrees.
@@ -209,10 +211,16 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             args.file.display()
         )));
     };
-    if request.is_some() || !args.input.is_empty() || args.input_file.is_some() {
+    let law = &args.law;
+    if request.is_some()
+        || !args.input.is_empty()
+        || args.input_file.is_some()
+        || !(law.law.is_empty() && law.feedback.is_empty() && law.actuator.is_empty())
+    {
         return Err(Failure::input(
-            "--trim, --input and --input-file apply to aircraft (a nonlinear or derivative \
-             model); a [rigid_body] vehicle starts from its [rigid_body.initial] state",
+            "--trim, --input, --input-file, --law, --feedback and --actuator apply to aircraft \
+             (a nonlinear or derivative model); a [rigid_body] vehicle starts from its \
+             [rigid_body.initial] state",
         ));
     }
     let file_units = ac.units;
@@ -265,9 +273,11 @@ fn run_aircraft(
         );
     }
     let (mut ic, flat) = flat_earth_start(&model, &trim.state).map_err(Failure::analysis)?;
+    let reference = ic.clone();
     initial_overrides(args, &mut ic, file_units)?;
     let options = run_options(args, file_units, Some(flat))?;
     let units = options.units;
+    let law = nonlinear_law(args, ac, &model, &trim, units)?;
     eprintln!(
         "note: trimmed at V = {}, h = {}, alpha = {} deg; controls {}",
         fmt_si(trim.airspeed_m_s, Dimension::Speed, units),
@@ -291,7 +301,11 @@ fn run_aircraft(
             .join(", ")
     );
     let vehicle = NonlinearVehicle::new(&model);
-    let response = simulate::simulate_inputs(&vehicle, &ic, &schedule, &options)
+    let run = law.as_ref().map(|law| simulate::LawRun {
+        law,
+        reference: &reference,
+    });
+    let response = simulate::simulate_closed_loop(&vehicle, &ic, &schedule, run, &options)
         .map_err(|e: SimulateError| Failure::input(e))?;
     let outputs: Vec<&str> = response
         .outputs
@@ -300,6 +314,52 @@ fn run_aircraft(
         .map(|c| c.name.as_str())
         .collect();
     render(args, &ac.name, &options, &response, &outputs)
+}
+
+/// The laws of `--law`, `--feedback` and `--actuator` for the nonlinear run, or `None`.
+/// Each is first closed around the linear models of the trim (the models `modes --trim`
+/// analyses, in `units`), so that a law that names an unknown input or output fails as
+/// in every other command (exit 2).
+fn nonlinear_law(
+    args: &SimulateArgs,
+    ac: &phugoid::aircraft::Aircraft,
+    model: &phugoid::dynamics::NonlinearModel,
+    trim: &phugoid::trim::Trim,
+    units: UnitSystem,
+) -> Result<Option<simulate::NonlinearLaw>, Failure> {
+    let sequence = super::law_sequence(&args.law, &args.file)?;
+    if sequence.is_empty() {
+        return Ok(None);
+    }
+    let linear = phugoid::trim::linearize::trim_models(
+        model,
+        trim,
+        phugoid::trim::linearize::Shape::Blocks,
+        units,
+    )
+    .map_err(Failure::analysis)?;
+    let ctx = phugoid::transfer::output_context(
+        ac,
+        units,
+        Some(units.value_from_si(trim.airspeed_m_s, Dimension::Speed)),
+        None,
+    );
+    let mut models = linear.models;
+    let mut laws = Vec::new();
+    for (label, law) in sequence {
+        let label = if label.is_empty() {
+            String::new()
+        } else {
+            format!("{label}: ")
+        };
+        models = phugoid::control::close_loops(&models, &law, &ctx)
+            .map_err(|e| Failure::input(format!("{label}{e}")))?;
+        eprintln!("note: {label}{law}");
+        laws.push(law);
+    }
+    let names: Vec<String> = model.controls.iter().map(|c| c.name.clone()).collect();
+    let law = simulate::NonlinearLaw::new(&laws, &names, units).map_err(Failure::of)?;
+    Ok(Some(law))
 }
 
 /// `value` (SI) in the output units, with the unit symbol.

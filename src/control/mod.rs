@@ -537,7 +537,7 @@ impl std::fmt::Display for Law {
                 text.push_str(&format!(", rate ±{r}/s"));
             }
             if a.limits.position.is_some() || a.limits.rate.is_some() {
-                text.push_str(" (limits applied by closed-loop time responses only)");
+                text.push_str(" (limits applied by closed-loop time responses and simulate only)");
             }
             text
         }));

@@ -11,14 +11,18 @@ use super::{
     Actuator, ActuatorLimits, ControlError, Feedback, Filter, Interconnect, MAX_PADE_ORDER,
 };
 
-/// The actuator of `--actuator INPUT=T` (T in the model's time unit, an optional trailing
-/// `s`; its sign is checked where the loop is closed).
+/// The actuator of `--actuator INPUT=T[,min=LO,max=HI][,rate=R]` (T in the model's time
+/// unit, an optional trailing `s`; its sign is checked where the loop is closed; the
+/// limits as in a law file's actuator table: `min`/`max` in rad unless a unit is given
+/// (`-25deg`), `rate` (or `rate_limit`) in rad/s unless a unit is given (`60deg/s`)).
 pub fn parse_actuator(text: &str) -> Result<Actuator, ControlError> {
     let err = |reason: String| ControlError::ActuatorSyntax {
         text: text.to_string(),
         reason,
     };
-    let (input, tau) = text
+    let mut parts = text.split(',');
+    let first = parts.next().unwrap_or_default();
+    let (input, tau) = first
         .split_once('=')
         .ok_or_else(|| err("expected INPUT=T, e.g. elevator=0.05s".into()))?;
     let t = tau.trim();
@@ -26,10 +30,43 @@ pub fn parse_actuator(text: &str) -> Result<Actuator, ControlError> {
     let time_constant: f64 = t
         .parse()
         .map_err(|_| err(format!("`{tau}` is not a time constant")))?;
+    let (mut min, mut max, mut rate) = (None, None, None);
+    for part in parts {
+        let (key, value) = part
+            .split_once('=')
+            .ok_or_else(|| err(format!("`{part}`: expected KEY=VALUE (min, max, rate)")))?;
+        let (slot, unit) = match key.trim() {
+            "min" => (&mut min, "rad"),
+            "max" => (&mut max, "rad"),
+            "rate" | "rate_limit" => (&mut rate, "rad/s"),
+            other => {
+                return Err(err(format!(
+                    "unknown actuator limit `{other}` (use min, max, rate)"
+                )));
+            }
+        };
+        let v = crate::units::parse_in_unit(value.trim(), unit)
+            .map_err(|e| err(format!("`{}`: {e}", value.trim())))?;
+        if !v.is_finite() {
+            return Err(err(format!("`{}` is not finite", value.trim())));
+        }
+        *slot = Some(v);
+    }
+    let position = match (min, max) {
+        (None, None) => None,
+        (Some(lo), Some(hi)) if lo < hi => Some((lo, hi)),
+        (Some(lo), Some(hi)) => {
+            return Err(err(format!("min ({lo} rad) is not below max ({hi} rad)")));
+        }
+        _ => return Err(err("give both min and max, or neither".into())),
+    };
+    if rate.is_some_and(|r| r <= 0.0) {
+        return Err(err("the rate limit must be positive".into()));
+    }
     Ok(Actuator {
         input: input.trim().to_string(),
         time_constant,
-        limits: ActuatorLimits::default(),
+        limits: ActuatorLimits { position, rate },
     })
 }
 

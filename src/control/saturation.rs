@@ -42,6 +42,32 @@ pub struct SaturationEvent {
     pub entered: bool,
 }
 
+impl SaturationEvent {
+    /// A sentence for people, the limit shown as `scale` × its SI value in `unit`:
+    /// `elevator_actuator reached its rate limit (10 deg/s) at t = 1.02 s`.
+    pub fn describe(&self, scale: f64, unit: &str) -> String {
+        let (what, per) = match self.limit {
+            LimitKind::PositionMax => ("largest position", ""),
+            LimitKind::PositionMin => ("smallest position", ""),
+            LimitKind::Rate => ("rate limit", "/s"),
+        };
+        // Limits and times to 9 decimals: `60 deg/s`, `1.85 s`, not 1.8500000000000003.
+        let short = |x: f64| (x * 1e9).round() / 1e9;
+        let value = short(self.value * scale);
+        let shown = if unit == "1" || unit.is_empty() {
+            format!("{value}{per}")
+        } else {
+            format!("{value} {unit}{per}")
+        };
+        format!(
+            "{} {} its {what} ({shown}) at t = {} s",
+            self.element,
+            if self.entered { "reached" } else { "left" },
+            short(self.time)
+        )
+    }
+}
+
 /// The states of `ss` that are actuators with limits, as `(state index, limits)`.
 pub fn limited_actuators(ss: &StateSpace, actuators: &[Actuator]) -> Vec<(usize, ActuatorLimits)> {
     actuators

@@ -130,6 +130,9 @@ pub struct SimulateJson<'a> {
     pub stats: Option<IntegratorStats>,
     /// Warnings.
     pub warnings: &'a [Warning],
+    /// Actuator limit entries and exits (closed-loop runs only).
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub saturation: &'a [crate::control::saturation::SaturationEvent],
 }
 
 impl<'a> SimulateJson<'a> {
@@ -156,6 +159,7 @@ impl<'a> SimulateJson<'a> {
             termination: &response.termination,
             stats: response.stats,
             warnings: &response.warnings,
+            saturation: &response.saturation,
         }
     }
 }

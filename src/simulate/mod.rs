@@ -10,6 +10,7 @@
 //! * [`vehicle`] — the vehicle interface (air-relative state in, body loads out) and the
 //!   constant-coefficient rigid body of the NESC spheres and bricks;
 //! * [`rigid_body`] — the equations of motion with quaternion attitude;
+//! * [`law`] — a control law (filters, actuators with limits) closed around them;
 //! * [`nonlinear`] — the tabular/build-up aircraft models (`[nonlinear]`, e.g. the F-16) as
 //!   vehicles;
 //! * [`signals`], [`response`] — named outputs with units and the [`TimeResponse`].
@@ -22,6 +23,7 @@ pub mod earth;
 pub mod input_spec;
 pub mod inputs;
 pub mod integrate;
+pub mod law;
 pub mod nonlinear;
 pub mod response;
 pub mod rigid_body;
@@ -36,6 +38,7 @@ pub use air::{AirProperties, Atmosphere, AtmosphereTable};
 pub use earth::{EarthModel, Ellipsoid, Flat, Sphere};
 pub use inputs::{ControlSchedule, InputError, InputSignal, Shape};
 pub use integrate::{Dopri5Options, Integrator, IntegratorStats, Rk4Options, Termination};
+pub use law::{ClosedLoopSystem, NonlinearLaw};
 pub use response::{Channel, SignalGroup, TimeResponse, Warning, WarningKind};
 pub use rigid_body::{RigidBodySystem, Snapshot};
 pub use vehicle::{AirState, Loads, Vehicle};
@@ -46,6 +49,7 @@ pub use crate::kinematics::Vec3;
 
 use serde::Serialize;
 
+use crate::control::saturation;
 use crate::units::{FOOT, UnitSystem};
 use integrate::IntegrateError;
 use rigid_body::{N_RIGID, SetupError};
@@ -145,6 +149,30 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
     schedule: &ControlSchedule,
     options: &SimulationOptions,
 ) -> Result<TimeResponse, SimulateError> {
+    simulate_closed_loop(vehicle, initial, schedule, None, options)
+}
+
+/// A control law to close around the vehicle, and the state its measurements are
+/// perturbations from (the trim).
+#[derive(Debug, Clone, Copy)]
+pub struct LawRun<'a> {
+    /// The law.
+    pub law: &'a NonlinearLaw,
+    /// The reference state (usually the trim the run starts from).
+    pub reference: &'a InitialCondition,
+}
+
+/// [`simulate_inputs`] with a control law closed around the vehicle ([`law`]): the
+/// schedule's increments on its base controls (the trim) are the references r, the
+/// actuators' states are the actual controls, every entry into and exit from an actuator
+/// limit is in [`TimeResponse::saturation`] (at the output times) and in the warnings.
+pub fn simulate_closed_loop<V: Vehicle + ?Sized>(
+    vehicle: &V,
+    initial: &InitialCondition,
+    schedule: &ControlSchedule,
+    law: Option<LawRun<'_>>,
+    options: &SimulationOptions,
+) -> Result<TimeResponse, SimulateError> {
     for (what, value) in [
         ("duration", options.duration_s),
         ("output interval", options.output_interval_s),
@@ -175,7 +203,27 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
         )
     };
     let first = system(0.0)?;
-    let x0 = first.initial_state(initial)?;
+    let mut x0 = first.initial_state(initial)?;
+    let law: Option<NonlinearLaw> = match law {
+        Some(run) => {
+            let mut l = run.law.clone();
+            let x_ref = first.initial_state(run.reference)?;
+            let k = first
+                .kinematics(0.0, &x_ref)
+                .map_err(|e| SetupError::Reference(e.message))?;
+            l.set_reference(&k);
+            x0.extend(l.initial_states(&schedule.base));
+            Some(l)
+        }
+        None => None,
+    };
+    let closed = |piece_s: f64| {
+        Ok::<_, SimulateError>(ClosedLoopSystem::new(
+            system(piece_s)?,
+            law.as_ref(),
+            &schedule.base,
+        ))
+    };
     let units = options.units;
     let signals = signals::output_signals(&options.earth, units, first.mass().mass_kg);
     let mut response = TimeResponse {
@@ -189,33 +237,84 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
         termination: Termination::ReachedEnd,
         stats: None,
         warnings: Vec::new(),
+        saturation: Vec::new(),
     };
     let mut input_scale = Vec::new();
-    for (name, unit) in vehicle.control_labels() {
-        let (channel, scale) = input_channel(&name, &unit, units);
+    let labels = vehicle.control_labels();
+    for (name, unit) in &labels {
+        let (channel, scale) = input_channel(name, unit, units);
         response.inputs.push(channel);
         input_scale.push(scale);
     }
+    let n_body = x0.len() - law.as_ref().map_or(0, NonlinearLaw::n_states);
+    let actuators = law.as_ref().map_or(&[][..], |l| l.actuators());
+    for a in actuators {
+        let (name, unit) = &labels[a.input];
+        let (state, _) = input_channel(&a.name, unit, units);
+        response.states.push(state);
+        let (command, _) = input_channel(&format!("{name}_cmd"), unit, units);
+        response.inputs.push(command);
+    }
+    let mut on_limit: Vec<Option<saturation::LimitKind>> = vec![None; actuators.len()];
+    let mut limits_now = on_limit.clone();
+    let mut events: Vec<saturation::SaturationEvent> = Vec::new();
+    let mut cmd = vec![0.0; schedule.base.len()];
     let length = 1.0 / units_length(units);
     let mut first_lock: Option<f64> = None;
     let mut first_still: Option<f64> = None;
     let mut first_unavailable: Option<(f64, String)> = None;
     let mut first_outside: Option<(f64, String)> = None;
     let mut u = vec![0.0; schedule.base.len()];
-    let mut record = |sys: &RigidBodySystem<'_, V>, t: f64, x: &[f64]| {
+    let mut record = |sys: &ClosedLoopSystem<'_, V>, t: f64, x: &[f64]| {
         response.time_s.push(t);
         for (i, c) in response.states.iter_mut().enumerate() {
             let scale = match i {
                 0..6 => length,
+                _ if i >= n_body => input_scale[actuators[i - n_body].input],
                 _ => 1.0,
             };
             c.values.push(x[i] * scale);
         }
-        sys.controls_at(t, &mut u);
-        for ((c, v), k) in response.inputs.iter_mut().zip(&u).zip(&input_scale) {
+        if let Err(e) = sys.controls(t, x, &mut cmd, &mut u) {
+            // The law could not measure: the scheduled controls are shown.
+            sys.body().controls_at(t, &mut u);
+            cmd.copy_from_slice(&u);
+            if first_unavailable.is_none() {
+                first_unavailable = Some((t, e.message));
+            }
+        }
+        let m = u.len();
+        for ((c, v), k) in response.inputs[..m].iter_mut().zip(&u).zip(&input_scale) {
             c.values.push(v * k);
         }
-        match sys.snapshot(t, x) {
+        for (c, a) in response.inputs[m..].iter_mut().zip(actuators) {
+            c.values.push(cmd[a.input] * input_scale[a.input]);
+        }
+        if !actuators.is_empty() && sys.limits_at(t, x, &mut limits_now).is_ok() {
+            for (k, a) in actuators.iter().enumerate() {
+                if limits_now[k] == on_limit[k] {
+                    continue;
+                }
+                let value = |kind: saturation::LimitKind| match kind {
+                    saturation::LimitKind::PositionMax => a.limits.position.map_or(0.0, |p| p.1),
+                    saturation::LimitKind::PositionMin => a.limits.position.map_or(0.0, |p| p.0),
+                    saturation::LimitKind::Rate => a.limits.rate.unwrap_or(0.0),
+                };
+                for (kind, entered) in [(on_limit[k], false), (limits_now[k], true)] {
+                    if let Some(kind) = kind {
+                        events.push(saturation::SaturationEvent {
+                            time: t,
+                            element: a.name.clone(),
+                            limit: kind,
+                            value: value(kind),
+                            entered,
+                        });
+                    }
+                }
+                on_limit[k] = limits_now[k];
+            }
+        }
+        match sys.body().snapshot_with(t, &x[..n_body], &u) {
             Ok(s) => {
                 if s.gimbal_locked && first_lock.is_none() {
                     first_lock = Some(t);
@@ -255,7 +354,7 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
     let mut stats = IntegratorStats::default();
     let mut termination = Termination::ReachedEnd;
     for (segment, &t_end) in ends.iter().enumerate() {
-        let sys = system(0.5 * (t_start + t_end))?;
+        let sys = closed(0.5 * (t_start + t_end))?;
         let mut times = vec![t_start];
         let first_inside = next + usize::from(next < grid.len() && grid[next] <= t_start);
         let mut k = first_inside;
@@ -355,6 +454,19 @@ pub fn simulate_inputs<V: Vehicle + ?Sized>(
             ),
         });
     }
+    for e in &events {
+        let a = actuators.iter().find(|a| a.name == e.element);
+        let (scale, unit) = a.map_or((1.0, String::new()), |a| {
+            let (c, k) = input_channel("", &labels[a.input].1, units);
+            (k, c.unit)
+        });
+        response.warnings.push(Warning {
+            kind: WarningKind::ActuatorLimit,
+            time_s: Some(e.time),
+            message: e.describe(scale, &unit),
+        });
+    }
+    response.saturation = events;
     response.termination = termination;
     response.stats = Some(stats);
     Ok(response)

@@ -56,6 +56,8 @@ pub enum WarningKind {
     /// A model input left the range of the vehicle's data (a table extrapolated or held
     /// at its edge): the run goes on, on the file's edge policy.
     OutsideData,
+    /// An actuator of the control law reached or left a position or rate limit.
+    ActuatorLimit,
 }
 
 /// A non-fatal observation about a run.
@@ -96,6 +98,9 @@ pub struct TimeResponse {
     pub stats: Option<IntegratorStats>,
     /// Warnings.
     pub warnings: Vec<Warning>,
+    /// Every entry into and exit from an actuator limit (closed-loop runs), at the output
+    /// times.
+    pub saturation: Vec<crate::control::saturation::SaturationEvent>,
 }
 
 impl TimeResponse {

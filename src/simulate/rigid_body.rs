@@ -63,6 +63,19 @@ pub struct Snapshot {
     pub wind_ned_m_s: Vec3,
 }
 
+/// What a control law measures at one state ([`RigidBodySystem::kinematics`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    /// Air data (α̇ = 0: not computed here).
+    pub air: AirState,
+    /// Body attitude relative to local north-east-down.
+    pub attitude_ned: Euler321,
+    /// Velocity relative to the Earth, north-east-down (m/s).
+    pub velocity_ned_m_s: Vec3,
+    /// Altitude (m).
+    pub altitude_m: f64,
+}
+
 /// The most controls a vehicle may have (the control vector is built on the stack inside
 /// the integrator).
 pub const MAX_CONTROLS: usize = 32;
@@ -101,6 +114,9 @@ pub enum SetupError {
     /// An initial value is not finite.
     #[error("the initial condition is not finite ({0})")]
     NotFinite(&'static str),
+    /// A control law's reference state cannot be evaluated.
+    #[error("the control law's reference state: {0}")]
+    Reference(String),
     /// Wrong number of controls or vehicle states.
     #[error("{what}: expected {expected} values, got {got}")]
     Size {
@@ -354,11 +370,9 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
         &self,
         c: &Core,
         x: &[f64],
+        u: &[f64],
         vehicle_rates: &mut [f64],
     ) -> Result<(AirState, Loads, Vec3, Vec3), ModelStop> {
-        let mut u_buf = [0.0; MAX_CONTROLS];
-        let u = &mut u_buf[..self.n_controls];
-        self.controls_at(c.air.time_s, u);
         let r = Vec3::new(x[POS], x[POS + 1], x[POS + 2]);
         let v = Vec3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
         let w = c.air.rates_rad_s;
@@ -414,6 +428,70 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
 
     /// Everything derived from the state `x` at time `t` (for output signals).
     pub fn snapshot(&self, t: f64, x: &[f64]) -> Result<Snapshot, ModelStop> {
+        let mut u_buf = [0.0; MAX_CONTROLS];
+        let u = &mut u_buf[..self.n_controls];
+        self.controls_at(t, u);
+        self.snapshot_with(t, x, u)
+    }
+
+    /// The number of controls.
+    pub fn n_controls(&self) -> usize {
+        self.n_controls
+    }
+
+    /// The air data, attitude, velocity and altitude at the state `x` (no loads, α̇ = 0):
+    /// what a control law measures.
+    pub fn kinematics(&self, t: f64, x: &[f64]) -> Result<Kinematics, ModelStop> {
+        let c = self.core(t, x)?;
+        let t_ne = c.local.ned_from_earth();
+        let r = Vec3::new(x[POS], x[POS + 1], x[POS + 2]);
+        let v = Vec3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
+        let omega_e = self.earth.rotation_rate_rad_s();
+        let v_rel = Vec3::new(v.x + omega_e * r.y, v.y - omega_e * r.x, v.z);
+        let t_bn = c.t_bi * c.t_ei.transpose() * t_ne.transpose();
+        Ok(Kinematics {
+            air: c.air,
+            attitude_ned: Euler321::from_dcm(&t_bn),
+            velocity_ned_m_s: t_ne * (c.t_ei * v_rel),
+            altitude_m: c.local.altitude_m,
+        })
+    }
+
+    /// ẋ of the rigid body (and the vehicle's states) at `x` with the controls `u` (SI)
+    /// instead of the system's own: the equations a closed-loop system evaluates with the
+    /// actuators' positions.
+    pub fn derivative_with(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        dx: &mut [f64],
+    ) -> Result<(), ModelStop> {
+        let c = self.core(t, x)?;
+        let (rigid, vehicle_rates) = dx.split_at_mut(N_RIGID);
+        let (air, _, accel, wdot) = self.loads_and_accelerations(&c, x, u, vehicle_rates)?;
+        let w = air.rates_rad_s;
+        let q = EulerParameters::new(x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]);
+        let qdot = q.rates(&w);
+        rigid[POS..POS + 3].copy_from_slice(&x[VEL..VEL + 3]);
+        rigid[VEL..VEL + 3].copy_from_slice(accel.as_slice());
+        rigid[QUAT..QUAT + 4].copy_from_slice(&qdot);
+        rigid[OMEGA..OMEGA + 3].copy_from_slice(wdot.as_slice());
+        if rigid
+            .iter()
+            .chain(vehicle_rates.iter())
+            .any(|v| !v.is_finite())
+        {
+            return Err(stop(
+                ModelStopKind::NotFinite,
+                format!("the state derivative is not finite at t = {t} s"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// [`Self::snapshot`] with the controls `u` (SI) instead of the system's own.
+    pub fn snapshot_with(&self, t: f64, x: &[f64], u: &[f64]) -> Result<Snapshot, ModelStop> {
         let c = self.core(t, x)?;
         let position = self
             .earth
@@ -428,7 +506,7 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
             big.resize(nv, 0.0);
             &mut big[..]
         };
-        let (air, loads, _, _) = self.loads_and_accelerations(&c, x, rates)?;
+        let (air, loads, _, _) = self.loads_and_accelerations(&c, x, u, rates)?;
         let c = Core { air, ..c };
         let t_ne = c.local.ned_from_earth();
         let r = Vec3::new(x[POS], x[POS + 1], x[POS + 2]);
@@ -457,27 +535,10 @@ impl<V: Vehicle + ?Sized> OdeSystem for RigidBodySystem<'_, V> {
     }
 
     fn derivative(&self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), ModelStop> {
-        let c = self.core(t, x)?;
-        let (rigid, vehicle_rates) = dx.split_at_mut(N_RIGID);
-        let (air, _, accel, wdot) = self.loads_and_accelerations(&c, x, vehicle_rates)?;
-        let w = air.rates_rad_s;
-        let q = EulerParameters::new(x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]);
-        let qdot = q.rates(&w);
-        rigid[POS..POS + 3].copy_from_slice(&x[VEL..VEL + 3]);
-        rigid[VEL..VEL + 3].copy_from_slice(accel.as_slice());
-        rigid[QUAT..QUAT + 4].copy_from_slice(&qdot);
-        rigid[OMEGA..OMEGA + 3].copy_from_slice(wdot.as_slice());
-        if rigid
-            .iter()
-            .chain(vehicle_rates.iter())
-            .any(|v| !v.is_finite())
-        {
-            return Err(stop(
-                ModelStopKind::NotFinite,
-                format!("the state derivative is not finite at t = {t} s"),
-            ));
-        }
-        Ok(())
+        let mut u_buf = [0.0; MAX_CONTROLS];
+        let u = &mut u_buf[..self.n_controls];
+        self.controls_at(t, u);
+        self.derivative_with(t, x, u, dx)
     }
 
     fn project(&self, x: &mut [f64]) {

@@ -40,6 +40,7 @@ mod simulate_aircraft;
 mod simulate_cases;
 mod simulate_cli;
 mod simulate_files;
+mod simulate_law;
 mod simulate_nesc;
 mod simulate_nonlinear;
 mod state_space_outputs;

@@ -1,0 +1,634 @@
+//! A control law of [`crate::control`] (Durham ch. 12, u = K y + r, positive feedback) closed
+//! around the nonlinear 6-DOF equations: the law's filters and actuators are integrated as
+//! extra states beside the rigid body's, the actuators' position and rate limits applied.
+//!
+//! * Measurements y are perturbations from a reference state (the trim), computed from the
+//!   nonlinear state and expressed in the units of the linear models the law is designed on
+//!   (angles in rad, rates in rad/s, speeds and heights in the run's unit system):
+//!   y = y(x) − y(x_trim). The measured signals are the states of the linear models
+//!   (`u`, `v`, `w` air-relative body velocities, `p`, `q`, `r`, `phi`, `theta`, `psi`, `h`)
+//!   and `alpha`, `beta`, `gamma` (flight-path angle from the NED velocity) and `hdot`.
+//! * Commands are totals: u_cmd = u_trim + H (Δr + Σ k F(s) y), with Δr the pilot's input
+//!   (the schedule's increment on the trim controls) and H = (I − G)⁻¹ the interconnects.
+//! * An actuator's state is the actual (total) deflection: ẋ_a = (u_cmd − x_a)/τ, the rate
+//!   clipped to ±rate limit, held at a position stop while the command pushes past it (it
+//!   leaves as soon as the command turns back) — the semantics of
+//!   [`crate::control::saturation`], applied to the total deflection (SI: rad, rad/s).
+//!
+//! The ODE state is the rigid body's, then one state per actuator, then the filters'
+//! states, path by path. Nothing is allocated per evaluation: the work vectors live on the
+//! stack ([`MAX_CONTROLS`] controls, [`MAX_PATHS`] paths).
+
+use serde::Serialize;
+
+use super::integrate::{ModelStop, OdeSystem};
+use super::rigid_body::{Kinematics, MAX_CONTROLS, RigidBodySystem};
+use super::vehicle::Vehicle;
+use crate::control::saturation::LimitKind;
+use crate::control::{ActuatorLimits, ControlError, Law};
+use crate::units::{FOOT, UnitSystem};
+
+/// The most feedback paths a law may have in the nonlinear simulation.
+pub const MAX_PATHS: usize = 32;
+
+/// A signal the law measures on the nonlinear state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Measured {
+    /// Air-relative body x velocity.
+    U,
+    /// Air-relative body y velocity.
+    V,
+    /// Air-relative body z velocity.
+    W,
+    /// Roll rate (rad/s).
+    P,
+    /// Pitch rate (rad/s).
+    Q,
+    /// Yaw rate (rad/s).
+    R,
+    /// Bank angle (rad).
+    Phi,
+    /// Pitch angle (rad).
+    Theta,
+    /// Heading (rad).
+    Psi,
+    /// Altitude.
+    Height,
+    /// Angle of attack (rad).
+    Alpha,
+    /// Sideslip (rad).
+    Beta,
+    /// Flight-path angle relative to the Earth (rad).
+    Gamma,
+    /// Rate of climb.
+    Hdot,
+}
+
+/// The names [`Measured::from_name`] knows, for messages.
+pub const MEASURED_NAMES: &str = "u, v, w, p, q, r, phi, theta, psi, h, alpha, beta, gamma, hdot";
+
+impl Measured {
+    /// The signal named as in the linear models (`q`, `alpha`, `gamma`, …).
+    pub fn from_name(name: &str) -> Option<Measured> {
+        Some(match name {
+            "u" => Measured::U,
+            "v" => Measured::V,
+            "w" => Measured::W,
+            "p" => Measured::P,
+            "q" => Measured::Q,
+            "r" => Measured::R,
+            "phi" => Measured::Phi,
+            "theta" => Measured::Theta,
+            "psi" => Measured::Psi,
+            "h" => Measured::Height,
+            "alpha" => Measured::Alpha,
+            "beta" => Measured::Beta,
+            "gamma" => Measured::Gamma,
+            "hdot" => Measured::Hdot,
+            _ => return None,
+        })
+    }
+
+    /// The value at `k` in SI (m, m/s, rad, rad/s).
+    pub fn si(self, k: &Kinematics) -> f64 {
+        let vb = k.air.velocity_air_body_m_s;
+        let w = k.air.rates_rad_s;
+        let v = k.velocity_ned_m_s;
+        match self {
+            Measured::U => vb.x,
+            Measured::V => vb.y,
+            Measured::W => vb.z,
+            Measured::P => w.x,
+            Measured::Q => w.y,
+            Measured::R => w.z,
+            Measured::Phi => k.attitude_ned.x,
+            Measured::Theta => k.attitude_ned.y,
+            Measured::Psi => k.attitude_ned.z,
+            Measured::Height => k.altitude_m,
+            Measured::Alpha => k.air.alpha_rad,
+            Measured::Beta => k.air.beta_rad,
+            Measured::Gamma => {
+                let speed = v.norm();
+                if speed > 0.0 {
+                    (-v.z / speed).clamp(-1.0, 1.0).asin()
+                } else {
+                    0.0
+                }
+            }
+            Measured::Hdot => -v.z,
+        }
+    }
+
+    /// Model units per SI unit: lengths and speeds in feet for imperial models.
+    fn scale(self, units: UnitSystem) -> f64 {
+        let length = matches!(
+            self,
+            Measured::U | Measured::V | Measured::W | Measured::Height | Measured::Hdot
+        );
+        match (length, units) {
+            (true, UnitSystem::Imperial) => 1.0 / FOOT,
+            _ => 1.0,
+        }
+    }
+
+    /// Whether the value is an angle that wraps (heading, bank).
+    fn wraps(self) -> bool {
+        matches!(self, Measured::Psi | Measured::Phi)
+    }
+}
+
+/// One feedback path of the law.
+#[derive(Debug, Clone, PartialEq)]
+struct Path {
+    input: usize,
+    measured: Measured,
+    scale: f64,
+    reference: f64,
+    gain: f64,
+    /// Filter realization: A (row-major n×n), b, c, d.
+    fa: Vec<f64>,
+    fb: Vec<f64>,
+    fc: Vec<f64>,
+    fd: f64,
+    /// Index of its first state among the law's states.
+    offset: usize,
+}
+
+/// An actuator of the law.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LawActuator {
+    /// Index of the control it drives.
+    pub input: usize,
+    /// Its name, `<control>_actuator`.
+    pub name: String,
+    /// Time constant τ (s).
+    pub time_constant_s: f64,
+    /// Position and rate limits (SI, total deflection).
+    #[serde(skip)]
+    pub limits: ActuatorLimits,
+}
+
+/// A law ready to be closed around the nonlinear equations ([`ClosedLoopSystem`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonlinearLaw {
+    paths: Vec<Path>,
+    actuators: Vec<LawActuator>,
+    /// For each control, the index of its actuator.
+    actuated: Vec<Option<usize>>,
+    /// H = (I − G)⁻¹, row-major m×m.
+    gear: Vec<f64>,
+    n_filter: usize,
+}
+
+fn invalid(message: String) -> ControlError {
+    ControlError::Invalid(message)
+}
+
+impl NonlinearLaw {
+    /// The laws of `laws`, applied in order (each law's paths add to the command of the
+    /// loops before it, so they are one law; an actuator or interconnect of a later law on
+    /// an input an earlier law feeds would sit outside those loops, and is refused), for a vehicle with the `controls` named; the
+    /// measured signals in the units of linear models in `units`. Reference values are
+    /// zero until [`Self::set_reference`].
+    pub fn new(laws: &[Law], controls: &[String], units: UnitSystem) -> Result<Self, ControlError> {
+        let m = controls.len();
+        if m > MAX_CONTROLS {
+            return Err(invalid(format!("at most {MAX_CONTROLS} controls")));
+        }
+        let index = |name: &str| {
+            controls
+                .iter()
+                .position(|c| c == name)
+                .ok_or_else(|| ControlError::UnknownInput {
+                    name: name.to_string(),
+                    model: "nonlinear".to_string(),
+                    known: controls.join(", "),
+                })
+        };
+        let mut actuators: Vec<LawActuator> = Vec::new();
+        let mut actuated = vec![None; m];
+        let mut paths = Vec::new();
+        let mut g = vec![0.0; m * m];
+        let mut n_filter = 0;
+        // Inputs the laws before this one feed (feedback, interconnect or actuator): a
+        // later law's actuator or interconnect there would act outside their loops, which
+        // one merged law cannot represent.
+        let mut fed = vec![false; m];
+        for (k, law) in laws.iter().enumerate() {
+            let outer = |i: usize, what: &str| {
+                if fed[i] {
+                    Err(invalid(format!(
+                        "law {} puts {what} on `{}`, which an earlier law already feeds: the \
+                         nonlinear simulation closes the laws as one, so give the {what} in \
+                         the same law as the loops it belongs to",
+                        k + 1,
+                        controls[i]
+                    )))
+                } else {
+                    Ok(())
+                }
+            };
+            for a in &law.actuators {
+                outer(index(&a.input)?, "an actuator")?;
+            }
+            for ic in &law.interconnects {
+                outer(index(&ic.from)?, "an interconnect")?;
+            }
+            for a in &law.actuators {
+                let i = index(&a.input)?;
+                if !(a.time_constant.is_finite() && a.time_constant > 0.0) {
+                    return Err(invalid(format!(
+                        "actuator on `{}`: time constant {} must be positive",
+                        a.input, a.time_constant
+                    )));
+                }
+                if actuated[i].is_some() {
+                    return Err(invalid(format!("two actuators on `{}`", a.input)));
+                }
+                actuated[i] = Some(actuators.len());
+                actuators.push(LawActuator {
+                    input: i,
+                    name: format!("{}_actuator", a.input),
+                    time_constant_s: a.time_constant,
+                    limits: a.limits,
+                });
+            }
+            for f in &law.feedback {
+                let input = index(&f.input)?;
+                let measured =
+                    Measured::from_name(&f.output).ok_or_else(|| ControlError::UnknownOutput {
+                        name: f.output.clone(),
+                        reason: format!(
+                            "the nonlinear simulation measures {MEASURED_NAMES} (not `{}`)",
+                            f.output
+                        ),
+                    })?;
+                if !f.gain.is_finite() {
+                    return Err(invalid(format!(
+                        "gain {} from `{}` to `{}` is not finite",
+                        f.gain, f.output, f.input
+                    )));
+                }
+                let (fa, fb, fc, fd) = match &f.filter {
+                    Some(flt) => flt.realization()?,
+                    None => (nalgebra::DMatrix::zeros(0, 0), Vec::new(), Vec::new(), 1.0),
+                };
+                let nf = fb.len();
+                paths.push(Path {
+                    input,
+                    measured,
+                    scale: measured.scale(units),
+                    reference: 0.0,
+                    gain: f.gain,
+                    fa: (0..nf * nf).map(|k| fa[(k / nf, k % nf)]).collect(),
+                    fb,
+                    fc,
+                    fd,
+                    offset: n_filter,
+                });
+                n_filter += nf;
+            }
+            for ic in &law.interconnects {
+                let (i, j) = (index(&ic.input)?, index(&ic.from)?);
+                if !ic.gain.is_finite() || i == j {
+                    return Err(invalid(format!(
+                        "interconnect {} = {}·{}: an input geared to itself or a gear ratio \
+                         that is not finite",
+                        ic.input, ic.gain, ic.from
+                    )));
+                }
+                g[i * m + j] += ic.gain;
+            }
+            for name in law
+                .feedback
+                .iter()
+                .map(|f| &f.input)
+                .chain(law.actuators.iter().map(|a| &a.input))
+                .chain(law.interconnects.iter().flat_map(|i| [&i.input, &i.from]))
+            {
+                fed[index(name)?] = true;
+            }
+        }
+        if paths.len() > MAX_PATHS {
+            return Err(invalid(format!("at most {MAX_PATHS} feedback paths")));
+        }
+        let ig =
+            nalgebra::DMatrix::from_fn(m, m, |i, j| f64::from(u8::from(i == j)) - g[i * m + j]);
+        let det = ig.determinant();
+        let h = ig
+            .try_inverse()
+            .filter(|_| det.is_finite() && det.abs() >= 1e-12)
+            .ok_or_else(|| {
+                invalid(format!(
+                    "the interconnects form a loop that cannot be solved (det(I − G) = {det:.3e})"
+                ))
+            })?;
+        for p in &mut paths {
+            p.offset += actuators.len();
+        }
+        Ok(NonlinearLaw {
+            paths,
+            actuators,
+            actuated,
+            gear: (0..m * m).map(|k| h[(k / m, k % m)]).collect(),
+            n_filter,
+        })
+    }
+
+    /// Measure every path's reference value at `k` (the trim): y is then y(x) − y(trim).
+    pub fn set_reference(&mut self, k: &Kinematics) {
+        for p in &mut self.paths {
+            p.reference = p.scale * p.measured.si(k);
+        }
+    }
+
+    /// Number of law states (actuators, then filter states).
+    pub fn n_states(&self) -> usize {
+        self.actuators.len() + self.n_filter
+    }
+
+    /// The actuators.
+    pub fn actuators(&self) -> &[LawActuator] {
+        &self.actuators
+    }
+
+    /// The law's initial states: actuators at `trim` (the total trim deflection), filters
+    /// at rest.
+    pub fn initial_states(&self, trim: &[f64]) -> Vec<f64> {
+        let mut x = vec![0.0; self.n_states()];
+        for (k, a) in self.actuators.iter().enumerate() {
+            x[k] = a
+                .limits
+                .position
+                .map_or(trim[a.input], |(lo, hi)| trim[a.input].clamp(lo, hi));
+        }
+        x
+    }
+}
+
+/// The limit an actuator is on at position `x` with command `cmd`.
+pub fn limit_state(a: &LawActuator, x: f64, cmd: f64) -> Option<LimitKind> {
+    if let Some((lo, hi)) = a.limits.position {
+        if x >= hi && cmd >= hi {
+            return Some(LimitKind::PositionMax);
+        }
+        if x <= lo && cmd <= lo {
+            return Some(LimitKind::PositionMin);
+        }
+    }
+    match a.limits.rate {
+        Some(r) if ((cmd - x) / a.time_constant_s).abs() > r => Some(LimitKind::Rate),
+        _ => None,
+    }
+}
+
+/// The rigid-body equations with a law closed around them (or none): an [`OdeSystem`].
+pub struct ClosedLoopSystem<'a, V: Vehicle + ?Sized> {
+    body: RigidBodySystem<'a, V>,
+    law: Option<&'a NonlinearLaw>,
+    base: &'a [f64],
+}
+
+impl<'a, V: Vehicle + ?Sized> ClosedLoopSystem<'a, V> {
+    /// `body` with `law` closed around it; `base`: the trim controls (the references are
+    /// the body's scheduled controls minus `base`).
+    pub fn new(
+        body: RigidBodySystem<'a, V>,
+        law: Option<&'a NonlinearLaw>,
+        base: &'a [f64],
+    ) -> Self {
+        ClosedLoopSystem { body, law, base }
+    }
+
+    /// The rigid-body equations.
+    pub fn body(&self) -> &RigidBodySystem<'a, V> {
+        &self.body
+    }
+
+    fn n_body(&self) -> usize {
+        self.body.dim()
+    }
+
+    /// The commands `cmd` (total, SI) and the actual controls `u` at `(t, x)`; without a
+    /// law both are the scheduled controls.
+    pub fn controls(
+        &self,
+        t: f64,
+        x: &[f64],
+        cmd: &mut [f64],
+        u: &mut [f64],
+    ) -> Result<(), ModelStop> {
+        let mut y = [0.0; MAX_PATHS];
+        self.evaluate_controls(t, x, cmd, u, &mut y)
+    }
+
+    fn evaluate_controls(
+        &self,
+        t: f64,
+        x: &[f64],
+        cmd: &mut [f64],
+        u: &mut [f64],
+        y: &mut [f64; MAX_PATHS],
+    ) -> Result<(), ModelStop> {
+        self.body.controls_at(t, cmd);
+        let Some(law) = self.law else {
+            u.copy_from_slice(cmd);
+            return Ok(());
+        };
+        let nb = self.n_body();
+        let m = cmd.len();
+        let mut delta = [0.0; MAX_CONTROLS];
+        for i in 0..m {
+            delta[i] = cmd[i] - self.base[i];
+        }
+        if !law.paths.is_empty() {
+            let k = self.body.kinematics(t, &x[..nb])?;
+            for (j, p) in law.paths.iter().enumerate() {
+                let mut v = p.scale * p.measured.si(&k) - p.reference;
+                if p.measured.wraps() {
+                    v = (v + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                        - std::f64::consts::PI;
+                }
+                y[j] = v;
+                let xf = &x[nb + p.offset..nb + p.offset + p.fb.len()];
+                let out = p.fd * v + p.fc.iter().zip(xf).map(|(c, s)| c * s).sum::<f64>();
+                delta[p.input] += p.gain * out;
+            }
+        }
+        for i in 0..m {
+            cmd[i] = self.base[i] + (0..m).map(|j| law.gear[i * m + j] * delta[j]).sum::<f64>();
+            u[i] = match law.actuated[i] {
+                Some(k) => x[nb + k],
+                None => cmd[i],
+            };
+        }
+        Ok(())
+    }
+
+    /// The limit each actuator is on at `(t, x)` into `out` (one per actuator).
+    pub fn limits_at(
+        &self,
+        t: f64,
+        x: &[f64],
+        out: &mut [Option<LimitKind>],
+    ) -> Result<(), ModelStop> {
+        let Some(law) = self.law else {
+            return Ok(());
+        };
+        let mut cmd = [0.0; MAX_CONTROLS];
+        let mut u = [0.0; MAX_CONTROLS];
+        let m = self.body.n_controls();
+        self.controls(t, x, &mut cmd[..m], &mut u[..m])?;
+        let nb = self.n_body();
+        for (k, a) in law.actuators.iter().enumerate() {
+            out[k] = limit_state(a, x[nb + k], cmd[a.input]);
+        }
+        Ok(())
+    }
+}
+
+impl<V: Vehicle + ?Sized> OdeSystem for ClosedLoopSystem<'_, V> {
+    fn dim(&self) -> usize {
+        self.n_body() + self.law.map_or(0, NonlinearLaw::n_states)
+    }
+
+    fn derivative(&self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), ModelStop> {
+        let Some(law) = self.law else {
+            return self.body.derivative(t, x, dx);
+        };
+        let m = self.body.n_controls();
+        let nb = self.n_body();
+        let mut cmd_buf = [0.0; MAX_CONTROLS];
+        let mut u_buf = [0.0; MAX_CONTROLS];
+        let mut y = [0.0; MAX_PATHS];
+        let (cmd, u) = (&mut cmd_buf[..m], &mut u_buf[..m]);
+        self.evaluate_controls(t, x, cmd, u, &mut y)?;
+        let (body, rest) = dx.split_at_mut(nb);
+        self.body.derivative_with(t, &x[..nb], u, body)?;
+        for (k, a) in law.actuators.iter().enumerate() {
+            let pos = x[nb + k];
+            let mut rate = (cmd[a.input] - pos) / a.time_constant_s;
+            if let Some(r) = a.limits.rate {
+                rate = rate.clamp(-r, r);
+            }
+            if let Some((lo, hi)) = a.limits.position
+                && ((pos >= hi && rate > 0.0) || (pos <= lo && rate < 0.0))
+            {
+                rate = 0.0;
+            }
+            rest[k] = rate;
+        }
+        for (j, p) in law.paths.iter().enumerate() {
+            let n = p.fb.len();
+            let o = p.offset;
+            let xf = &x[nb + o..nb + o + n];
+            for i in 0..n {
+                rest[o + i] = p.fb[i] * y[j] + (0..n).map(|c| p.fa[i * n + c] * xf[c]).sum::<f64>();
+            }
+        }
+        Ok(())
+    }
+
+    fn project(&self, x: &mut [f64]) {
+        let nb = self.n_body();
+        self.body.project(&mut x[..nb]);
+        if let Some(law) = self.law {
+            for (k, a) in law.actuators.iter().enumerate() {
+                if let Some((lo, hi)) = a.limits.position {
+                    x[nb + k] = x[nb + k].clamp(lo, hi);
+                }
+            }
+        }
+    }
+
+    fn event(&self, t: f64, x: &[f64]) -> Option<f64> {
+        self.body.event(t, &x[..self.n_body()])
+    }
+
+    fn event_name(&self) -> &'static str {
+        self.body.event_name()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::{Actuator, Feedback};
+
+    fn names() -> Vec<String> {
+        ["throttle", "elevator"].map(String::from).to_vec()
+    }
+
+    fn path(input: &str, output: &str) -> Feedback {
+        Feedback {
+            input: input.into(),
+            output: output.into(),
+            gain: 0.2,
+            filter: None,
+        }
+    }
+
+    fn actuator(input: &str) -> Actuator {
+        Actuator {
+            input: input.into(),
+            time_constant: 0.05,
+            limits: ActuatorLimits::default(),
+        }
+    }
+
+    #[test]
+    fn one_law_with_its_actuator_is_accepted_and_laid_out() {
+        let law = Law {
+            feedback: vec![path("elevator", "q")],
+            actuators: vec![actuator("elevator")],
+            interconnects: vec![],
+        };
+        let nl = NonlinearLaw::new(&[law], &names(), UnitSystem::Imperial).unwrap();
+        assert_eq!(nl.n_states(), 1);
+        assert_eq!(nl.actuators()[0].name, "elevator_actuator");
+        assert_eq!(nl.actuated, vec![None, Some(0)]);
+        assert_eq!(nl.gear, vec![1.0, 0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn an_actuator_outside_an_earlier_loop_is_refused() {
+        let inner = Law {
+            feedback: vec![path("elevator", "q")],
+            ..Default::default()
+        };
+        let outer = Law {
+            actuators: vec![actuator("elevator")],
+            ..Default::default()
+        };
+        let e = NonlinearLaw::new(&[inner, outer], &names(), UnitSystem::Si).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("law 2 puts an actuator on `elevator`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn unknown_names_are_input_errors_naming_them() {
+        let law = Law {
+            feedback: vec![path("elevator", "nz")],
+            ..Default::default()
+        };
+        let e = NonlinearLaw::new(&[law], &names(), UnitSystem::Si).unwrap_err();
+        assert!(matches!(e, ControlError::UnknownOutput { ref name, .. } if name == "nz"));
+        let law = Law {
+            feedback: vec![path("rudder", "q")],
+            ..Default::default()
+        };
+        let e = NonlinearLaw::new(&[law], &names(), UnitSystem::Si).unwrap_err();
+        assert!(e.to_string().contains("`rudder`"), "{e}");
+    }
+
+    #[test]
+    fn speeds_are_measured_in_the_model_units() {
+        assert_eq!(Measured::U.scale(UnitSystem::Imperial), 1.0 / FOOT);
+        assert_eq!(Measured::Q.scale(UnitSystem::Imperial), 1.0);
+        assert_eq!(Measured::Hdot.scale(UnitSystem::Si), 1.0);
+    }
+}
