@@ -359,6 +359,19 @@ fn nonlinear_law(
     }
     let names: Vec<String> = model.controls.iter().map(|c| c.name.clone()).collect();
     let law = simulate::NonlinearLaw::new(&laws, &names, units).map_err(Failure::of)?;
+    // The actuators start at the trim deflection: it must lie within their stops.
+    for a in law.actuators() {
+        let u = trim.controls[a.input];
+        if let Some((lo, hi)) = a.limits.position
+            && !(lo..=hi).contains(&u)
+        {
+            return Err(Failure::input(format!(
+                "the trim {} ({u} SI) lies outside its actuator's stops {lo}..{hi}: the run \
+                 would not start from the trim",
+                names[a.input]
+            )));
+        }
+    }
     Ok(Some(law))
 }
 

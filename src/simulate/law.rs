@@ -219,7 +219,7 @@ impl NonlinearLaw {
             let outer = |i: usize, what: &str| {
                 if fed[i] {
                     Err(invalid(format!(
-                        "law {} puts {what} on `{}`, which an earlier law already feeds: the \
+                        "law {} puts an {what} on `{}`, which an earlier law already feeds: the \
                          nonlinear simulation closes the laws as one, so give the {what} in \
                          the same law as the loops it belongs to",
                         k + 1,
@@ -230,10 +230,10 @@ impl NonlinearLaw {
                 }
             };
             for a in &law.actuators {
-                outer(index(&a.input)?, "an actuator")?;
+                outer(index(&a.input)?, "actuator")?;
             }
             for ic in &law.interconnects {
-                outer(index(&ic.from)?, "an interconnect")?;
+                outer(index(&ic.from)?, "interconnect")?;
             }
             for a in &law.actuators {
                 let i = index(&a.input)?;

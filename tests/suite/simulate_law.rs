@@ -549,6 +549,29 @@ fn cli_refuses_a_law_with_an_unknown_output_or_input() {
     ]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("rate limit must be positive"), "{err}");
+    // Stops that exclude the trim deflection (−0.071°).
+    let (code, _, err) = run(&[
+        "simulate",
+        "aircraft/a4-skyhawk.toml",
+        "--actuator",
+        "elevator=0.05s,min=1deg,max=5deg",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("outside its actuator's stops"), "{err}");
+    // An actuator outside an earlier law's loop (the file's damper, then an actuator).
+    let (code, _, err) = run(&[
+        "simulate",
+        "aircraft/a4-skyhawk.toml",
+        "--law",
+        "pitch_damper",
+        "--actuator",
+        "elevator=0.05s",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("law 2 puts an actuator on `elevator`"),
+        "{err}"
+    );
     // A rigid-body vehicle has no law to close.
     let (code, _, err) = run(&[
         "simulate",
