@@ -1,5 +1,5 @@
-//! A control law of [`crate::control`] (Durham ch. 12, u = K y + r, positive feedback) closed
-//! around the nonlinear 6-DOF equations: the law's filters and actuators are integrated as
+//! A control law of [`crate::control`] (Durham ch. 12, u = K y + r, positive feedback) ready
+//! to be closed around the nonlinear 6-DOF equations ([`super::closed_loop`]): the law's filters and actuators are integrated as
 //! extra states beside the rigid body's, the actuators' position and rate limits applied.
 //!
 //! * Measurements y are perturbations from a reference state (the trim), computed from the
@@ -21,14 +21,12 @@
 
 use serde::Serialize;
 
-use super::integrate::{ModelStop, OdeSystem};
-use super::rigid_body::{Kinematics, MAX_CONTROLS, RigidBodySystem};
-use super::vehicle::Vehicle;
-use crate::control::saturation::LimitKind;
+use super::rigid_body::{Kinematics, MAX_CONTROLS};
 use crate::control::{ActuatorLimits, ControlError, Law};
 use crate::units::{FOOT, UnitSystem};
 
-/// The most feedback paths a law may have in the nonlinear simulation.
+/// The most feedback paths a law may have in the nonlinear simulation (the measurements live
+/// on the stack).
 pub const MAX_PATHS: usize = 32;
 
 /// A signal the law measures on the nonlinear state.
@@ -133,26 +131,26 @@ impl Measured {
     }
 
     /// Whether the value is an angle that wraps (heading, bank).
-    fn wraps(self) -> bool {
+    pub(super) fn wraps(self) -> bool {
         matches!(self, Measured::Psi | Measured::Phi)
     }
 }
 
 /// One feedback path of the law.
 #[derive(Debug, Clone, PartialEq)]
-struct Path {
-    input: usize,
-    measured: Measured,
-    scale: f64,
-    reference: f64,
-    gain: f64,
+pub(super) struct Path {
+    pub(super) input: usize,
+    pub(super) measured: Measured,
+    pub(super) scale: f64,
+    pub(super) reference: f64,
+    pub(super) gain: f64,
     /// Filter realization: A (row-major n×n), b, c, d.
-    fa: Vec<f64>,
-    fb: Vec<f64>,
-    fc: Vec<f64>,
-    fd: f64,
+    pub(super) fa: Vec<f64>,
+    pub(super) fb: Vec<f64>,
+    pub(super) fc: Vec<f64>,
+    pub(super) fd: f64,
     /// Index of its first state among the law's states.
-    offset: usize,
+    pub(super) offset: usize,
 }
 
 /// An actuator of the law.
@@ -169,15 +167,16 @@ pub struct LawActuator {
     pub limits: ActuatorLimits,
 }
 
-/// A law ready to be closed around the nonlinear equations ([`ClosedLoopSystem`]).
+/// A law ready to be closed around the nonlinear equations
+/// ([`super::closed_loop::ClosedLoopSystem`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NonlinearLaw {
-    paths: Vec<Path>,
+    pub(super) paths: Vec<Path>,
     actuators: Vec<LawActuator>,
     /// For each control, the index of its actuator.
-    actuated: Vec<Option<usize>>,
+    pub(super) actuated: Vec<Option<usize>>,
     /// H = (I − G)⁻¹, row-major m×m.
-    gear: Vec<f64>,
+    pub(super) gear: Vec<f64>,
     n_filter: usize,
 }
 
@@ -364,190 +363,6 @@ impl NonlinearLaw {
                 .map_or(trim[a.input], |(lo, hi)| trim[a.input].clamp(lo, hi));
         }
         x
-    }
-}
-
-/// The limit an actuator is on at position `x` with command `cmd`.
-pub fn limit_state(a: &LawActuator, x: f64, cmd: f64) -> Option<LimitKind> {
-    if let Some((lo, hi)) = a.limits.position {
-        if x >= hi && cmd >= hi {
-            return Some(LimitKind::PositionMax);
-        }
-        if x <= lo && cmd <= lo {
-            return Some(LimitKind::PositionMin);
-        }
-    }
-    match a.limits.rate {
-        Some(r) if ((cmd - x) / a.time_constant_s).abs() > r => Some(LimitKind::Rate),
-        _ => None,
-    }
-}
-
-/// The rigid-body equations with a law closed around them (or none): an [`OdeSystem`].
-pub struct ClosedLoopSystem<'a, V: Vehicle + ?Sized> {
-    body: RigidBodySystem<'a, V>,
-    law: Option<&'a NonlinearLaw>,
-    base: &'a [f64],
-}
-
-impl<'a, V: Vehicle + ?Sized> ClosedLoopSystem<'a, V> {
-    /// `body` with `law` closed around it; `base`: the trim controls (the references are
-    /// the body's scheduled controls minus `base`).
-    pub fn new(
-        body: RigidBodySystem<'a, V>,
-        law: Option<&'a NonlinearLaw>,
-        base: &'a [f64],
-    ) -> Self {
-        ClosedLoopSystem { body, law, base }
-    }
-
-    /// The rigid-body equations.
-    pub fn body(&self) -> &RigidBodySystem<'a, V> {
-        &self.body
-    }
-
-    fn n_body(&self) -> usize {
-        self.body.dim()
-    }
-
-    /// The commands `cmd` (total, SI) and the actual controls `u` at `(t, x)`; without a
-    /// law both are the scheduled controls.
-    pub fn controls(
-        &self,
-        t: f64,
-        x: &[f64],
-        cmd: &mut [f64],
-        u: &mut [f64],
-    ) -> Result<(), ModelStop> {
-        let mut y = [0.0; MAX_PATHS];
-        self.evaluate_controls(t, x, cmd, u, &mut y)
-    }
-
-    fn evaluate_controls(
-        &self,
-        t: f64,
-        x: &[f64],
-        cmd: &mut [f64],
-        u: &mut [f64],
-        y: &mut [f64; MAX_PATHS],
-    ) -> Result<(), ModelStop> {
-        self.body.controls_at(t, cmd);
-        let Some(law) = self.law else {
-            u.copy_from_slice(cmd);
-            return Ok(());
-        };
-        let nb = self.n_body();
-        let m = cmd.len();
-        let mut delta = [0.0; MAX_CONTROLS];
-        for i in 0..m {
-            delta[i] = cmd[i] - self.base[i];
-        }
-        if !law.paths.is_empty() {
-            let k = self.body.kinematics(t, &x[..nb])?;
-            for (j, p) in law.paths.iter().enumerate() {
-                let mut v = p.scale * p.measured.si(&k) - p.reference;
-                if p.measured.wraps() {
-                    v = (v + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
-                }
-                y[j] = v;
-                let xf = &x[nb + p.offset..nb + p.offset + p.fb.len()];
-                let out = p.fd * v + p.fc.iter().zip(xf).map(|(c, s)| c * s).sum::<f64>();
-                delta[p.input] += p.gain * out;
-            }
-        }
-        for i in 0..m {
-            cmd[i] = self.base[i] + (0..m).map(|j| law.gear[i * m + j] * delta[j]).sum::<f64>();
-            u[i] = match law.actuated[i] {
-                Some(k) => x[nb + k],
-                None => cmd[i],
-            };
-        }
-        Ok(())
-    }
-
-    /// The limit each actuator is on at `(t, x)` into `out` (one per actuator).
-    pub fn limits_at(
-        &self,
-        t: f64,
-        x: &[f64],
-        out: &mut [Option<LimitKind>],
-    ) -> Result<(), ModelStop> {
-        let Some(law) = self.law else {
-            return Ok(());
-        };
-        let mut cmd = [0.0; MAX_CONTROLS];
-        let mut u = [0.0; MAX_CONTROLS];
-        let m = self.body.n_controls();
-        self.controls(t, x, &mut cmd[..m], &mut u[..m])?;
-        let nb = self.n_body();
-        for (k, a) in law.actuators.iter().enumerate() {
-            out[k] = limit_state(a, x[nb + k], cmd[a.input]);
-        }
-        Ok(())
-    }
-}
-
-impl<V: Vehicle + ?Sized> OdeSystem for ClosedLoopSystem<'_, V> {
-    fn dim(&self) -> usize {
-        self.n_body() + self.law.map_or(0, NonlinearLaw::n_states)
-    }
-
-    fn derivative(&self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), ModelStop> {
-        let Some(law) = self.law else {
-            return self.body.derivative(t, x, dx);
-        };
-        let m = self.body.n_controls();
-        let nb = self.n_body();
-        let mut cmd_buf = [0.0; MAX_CONTROLS];
-        let mut u_buf = [0.0; MAX_CONTROLS];
-        let mut y = [0.0; MAX_PATHS];
-        let (cmd, u) = (&mut cmd_buf[..m], &mut u_buf[..m]);
-        self.evaluate_controls(t, x, cmd, u, &mut y)?;
-        let (body, rest) = dx.split_at_mut(nb);
-        self.body.derivative_with(t, &x[..nb], u, body)?;
-        for (k, a) in law.actuators.iter().enumerate() {
-            let pos = x[nb + k];
-            let mut rate = (cmd[a.input] - pos) / a.time_constant_s;
-            if let Some(r) = a.limits.rate {
-                rate = rate.clamp(-r, r);
-            }
-            if let Some((lo, hi)) = a.limits.position
-                && ((pos >= hi && rate > 0.0) || (pos <= lo && rate < 0.0))
-            {
-                rate = 0.0;
-            }
-            rest[k] = rate;
-        }
-        for (j, p) in law.paths.iter().enumerate() {
-            let n = p.fb.len();
-            let o = p.offset;
-            let xf = &x[nb + o..nb + o + n];
-            for i in 0..n {
-                rest[o + i] = p.fb[i] * y[j] + (0..n).map(|c| p.fa[i * n + c] * xf[c]).sum::<f64>();
-            }
-        }
-        Ok(())
-    }
-
-    fn project(&self, x: &mut [f64]) {
-        let nb = self.n_body();
-        self.body.project(&mut x[..nb]);
-        if let Some(law) = self.law {
-            for (k, a) in law.actuators.iter().enumerate() {
-                if let Some((lo, hi)) = a.limits.position {
-                    x[nb + k] = x[nb + k].clamp(lo, hi);
-                }
-            }
-        }
-    }
-
-    fn event(&self, t: f64, x: &[f64]) -> Option<f64> {
-        self.body.event(t, &x[..self.n_body()])
-    }
-
-    fn event_name(&self) -> &'static str {
-        self.body.event_name()
     }
 }
 

@@ -10,7 +10,8 @@
 //! * [`vehicle`] — the vehicle interface (air-relative state in, body loads out) and the
 //!   constant-coefficient rigid body of the NESC spheres and bricks;
 //! * [`rigid_body`] — the equations of motion with quaternion attitude;
-//! * [`law`] — a control law (filters, actuators with limits) closed around them;
+//! * [`law`], [`closed_loop`] — a control law (filters, actuators with limits) closed
+//!   around them;
 //! * [`nonlinear`] — the tabular/build-up aircraft models (`[nonlinear]`, e.g. the F-16) as
 //!   vehicles;
 //! * [`signals`], [`response`] — named outputs with units and the [`TimeResponse`].
@@ -19,6 +20,7 @@
 //! theory note is docs/theory/simulation.md.
 
 pub mod air;
+pub mod closed_loop;
 pub mod earth;
 pub mod input_spec;
 pub mod inputs;
@@ -35,10 +37,11 @@ pub use crate::dynamics::rigid_body::{
     ConstantCoefficientBody, InitialCondition, MassProperties, RateFrame,
 };
 pub use air::{AirProperties, Atmosphere, AtmosphereTable};
+pub use closed_loop::ClosedLoopSystem;
 pub use earth::{EarthModel, Ellipsoid, Flat, Sphere};
 pub use inputs::{ControlSchedule, InputError, InputSignal, Shape};
 pub use integrate::{Dopri5Options, Integrator, IntegratorStats, Rk4Options, Termination};
-pub use law::{ClosedLoopSystem, NonlinearLaw};
+pub use law::NonlinearLaw;
 pub use response::{Channel, SignalGroup, TimeResponse, Warning, WarningKind};
 pub use rigid_body::{RigidBodySystem, Snapshot};
 pub use vehicle::{AirState, Loads, Vehicle};
