@@ -454,7 +454,9 @@ pub fn assess(data: &FlightData, mission: &Mission) -> Assessment {
                         ""
                     },
                 ));
-                let note = format!("{note}; trigger and increment per 8785C (ω² |φ/β|, 0.014/0.009/0.005), not Durham Table 11.2's ω|φ/β| and 0.004");
+                let note = format!(
+                    "{note}; trigger and increment per 8785C (ω² |φ/β|, 0.014/0.009/0.005), not Durham Table 11.2's ω|φ/β| and 0.004"
+                );
                 // Table VI: "the governing damping requirement is that yielding the larger
                 // value of ζ_d, except that a ζ_d of 0.7 is the maximum required for Class
                 // III" — the ζ_d ω_nd minimum asks ζ_d ≥ (ζω)_min/ω_nd, which a Class III

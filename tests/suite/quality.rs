@@ -422,7 +422,10 @@ fn trimmed_nonlinear_model_is_assessed() {
     assert!((dr.wn - 3.093061).abs() < 5e-6, "{dr:?}");
     assert!((dr.zeta - 0.1369326).abs() < 5e-7, "{dr:?}");
     let tau_r = row(&e.assessment, "tau_R");
-    assert!((tau_r.measured.unwrap() - 0.2766638).abs() < 5e-7, "{tau_r:?}");
+    assert!(
+        (tau_r.measured.unwrap() - 0.2766638).abs() < 5e-7,
+        "{tau_r:?}"
+    );
     assert_eq!(tau_r.level, Some(Level::One));
 }
 

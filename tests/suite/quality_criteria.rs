@@ -238,12 +238,24 @@ fn the_1797a_extends_the_co_ga_dutch_roll_row_to_other_category_a_phases() {
     };
     use FlightPhase::*;
     for phase in [Rr, Tf, Rc, Ff, As] {
-        assert_eq!(at(Standard::Mil1797A, Class::IV, phase), Level::Two, "{phase:?}");
-        assert_eq!(at(Standard::Mil8785C, Class::IV, phase), Level::One, "{phase:?}");
+        assert_eq!(
+            at(Standard::Mil1797A, Class::IV, phase),
+            Level::Two,
+            "{phase:?}"
+        );
+        assert_eq!(
+            at(Standard::Mil8785C, Class::IV, phase),
+            Level::One,
+            "{phase:?}"
+        );
     }
     // Not for the other Category A phases, nor for other classes.
     for phase in [Wd, Ar] {
-        assert_eq!(at(Standard::Mil1797A, Class::IV, phase), Level::One, "{phase:?}");
+        assert_eq!(
+            at(Standard::Mil1797A, Class::IV, phase),
+            Level::One,
+            "{phase:?}"
+        );
     }
     assert_eq!(at(Standard::Mil1797A, Class::I, Tf), Level::One);
     assert_eq!(at(Standard::Mil1797A, Class::IV, Co), Level::Two);
@@ -303,7 +315,10 @@ fn unstable_roll_stable_spiral_and_category_a_roll_spiral() {
     d.roll_root = Ok(None);
     d.spiral_root = Ok(None);
     for q in ["tau_R", "T2_spiral"] {
-        assert!(matches!(row_of(&d, &b, q).status, Status::NotApplicable(_)), "{q}");
+        assert!(
+            matches!(row_of(&d, &b, q).status, Status::NotApplicable(_)),
+            "{q}"
+        );
     }
 }
 
@@ -335,9 +350,13 @@ fn class_iii_needs_no_more_than_0_7_dutch_roll_damping() {
     // Class III needs only 0.7, so Level 1; Class IV, Level 2. At ζ_d = 0.69, Level 2 for both.
     let mut d = blank();
     let level = |d: &FlightData, class| {
-        row_of(d, &mission(Standard::Mil8785C, class, Category::A), "zeta_d_wn_d")
-            .level
-            .unwrap()
+        row_of(
+            d,
+            &mission(Standard::Mil8785C, class, Category::A),
+            "zeta_d_wn_d",
+        )
+        .level
+        .unwrap()
     };
     d.dutch_roll = Ok(Some(Oscillation {
         wn: 0.45,
@@ -350,4 +369,25 @@ fn class_iii_needs_no_more_than_0_7_dutch_roll_damping() {
         zeta: 0.69,
     }));
     assert_eq!(level(&d, Class::III), Level::Two);
+}
+
+#[test]
+fn the_8785c_frequency_row_reports_cap_and_refuses_a_non_positive_n_alpha() {
+    // CAP = ω²/(n/α) = 9/20 = 0.45 is printed in the ω_sp row's note; n/α ≤ 0 (C_Lα ≤ 0) has
+    // no Figure 1–3 bounds (they are √(CAP · n/α)).
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    d.short_period = Ok(ModeData::Oscillatory { wn: 3.0, zeta: 0.5 });
+    d.n_alpha = Ok(20.0);
+    let r = row_of(&d, &m, "wn_sp");
+    assert!(r.note.contains("CAP = 0.4500 1/(g·s²)"), "{}", r.note);
+    assert!(r.note.contains("n/α = 20.000 g/rad"), "{}", r.note);
+    for na in [0.0, -3.0, f64::NAN] {
+        d.n_alpha = Ok(na);
+        let r = row_of(&d, &m, "wn_sp");
+        assert!(
+            matches!(&r.status, Status::InsufficientData(w) if w.contains("not positive")),
+            "{na}: {r:?}"
+        );
+    }
 }

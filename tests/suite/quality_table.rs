@@ -132,7 +132,13 @@ fn cap_floor(all: &[Row], cat: Category, level: Level) -> f64 {
 /// under, and whether `x` reaches the grading unchanged (so the boundary value itself can be
 /// tested; for T2 and τ_R, which the data carry as roots, because the round trip is exact at
 /// these boundaries). `None` for criteria this table test does not drive.
-fn measured(all: &[Row], row: &Row, cat: Category, class: Class, x: f64) -> Option<(FlightData, &'static str, bool)> {
+fn measured(
+    all: &[Row],
+    row: &Row,
+    cat: Category,
+    class: Class,
+    x: f64,
+) -> Option<(FlightData, &'static str, bool)> {
     let mut d = blank();
     let exact = match row.crit.as_str() {
         "zeta_p" => {
@@ -322,7 +328,10 @@ fn every_numeric_8785c_boundary_grades_as_the_standard_says() {
         "zeta_p",
         "zeta_sp",
     ];
-    assert_eq!(driven.iter().map(String::as_str).collect::<Vec<_>>(), expected);
+    assert_eq!(
+        driven.iter().map(String::as_str).collect::<Vec<_>>(),
+        expected
+    );
     assert!(checked > 300, "{checked} boundaries");
 }
 

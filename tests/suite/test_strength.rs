@@ -54,7 +54,10 @@ fn f16_climbs_and_descends_at_the_requested_flight_path_angle() {
         - climb.evaluation.drag_n
         - (level.evaluation.thrust_n * level.alpha_rad.cos() - level.evaluation.drag_n))
         / 4.448222;
-    assert!((extra_lbf - 20_500.0 * 3f64.to_radians().sin()).abs() < 0.01, "{extra_lbf}");
+    assert!(
+        (extra_lbf - 20_500.0 * 3f64.to_radians().sin()).abs() < 0.01,
+        "{extra_lbf}"
+    );
 }
 
 #[test]
@@ -154,7 +157,12 @@ fn left_and_right_turns_mirror_each_other_and_obey_the_euler_kinematics() {
     // aileron and rudder effectiveness tables (dLda, dNda, dLdr, dNdr) are tabulated over
     // β = −30…30° and are not exactly odd in β: the lateral controls mirror to 1e-3 of
     // their size (they differ by 1.3e-7 rad of 3.3e-4 here), the others to 1e-7.
-    for (i, sign, tol) in [(0, 1.0, 1e-7), (1, 1.0, 1e-7), (2, -1.0, 1e-3), (3, -1.0, 1e-3)] {
+    for (i, sign, tol) in [
+        (0, 1.0, 1e-7),
+        (1, 1.0, 1e-7),
+        (2, -1.0, 1e-3),
+        (3, -1.0, 1e-3),
+    ] {
         let (a, b) = (right.controls[i], left.controls[i]);
         assert!(
             (a - sign * b).abs() < tol * a.abs().max(1e-4),

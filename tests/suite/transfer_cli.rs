@@ -255,7 +255,10 @@ fn bode_margins_and_response_values() {
     let nz0 = value(&rows[0], 3);
     let v = 0.4 * 340.294 / 0.3048;
     let by_hand = -(v / (9.80665 / 0.3048)) * -0.09072706149497399 * -1f64.to_radians();
-    assert!((nz0 - by_hand).abs() < 1e-5 * by_hand.abs(), "{nz0} vs {by_hand}");
+    assert!(
+        (nz0 - by_hand).abs() < 1e-5 * by_hand.abs(),
+        "{nz0} vs {by_hand}"
+    );
 }
 
 #[test]
