@@ -93,9 +93,18 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         eprintln!("note: {}", n.describe(aircraft.units));
     }
     super::print_trim_warnings(&prepared);
-    let augmented = !super::law_sequence(&args.law, &args.file)?.is_empty();
+    let open_pitch =
+        super::equivalent_system::pitch_model(&prepared.models, &args.equivalent_input)
+            .ok()
+            .cloned();
     let prepared =
         super::with_feedback(&args.law, &args.file, &aircraft, prepared, UnitSystem::Si)?;
+    // Augmented in pitch: a law changed the longitudinal model (a yaw damper alone does not
+    // call for a pitch equivalent system).
+    let augmented = open_pitch.is_some_and(|open| {
+        super::equivalent_system::pitch_model(&prepared.models, &args.equivalent_input)
+            .is_ok_and(|closed| *closed != open)
+    });
     let given = args
         .airspeed
         .map(|q| q.to_si(Dimension::Speed, aircraft.units))

@@ -366,6 +366,52 @@ fn flying_qualities_of_the_augmented_aircraft_use_the_equivalent_system() {
     assert!((zeta - 0.7549).abs() <= 5e-5, "{zeta}");
 }
 
+/// A law on the lateral model alone (a yaw damper) leaves the pitch response bare: no
+/// equivalent system is fitted, and the 3.5.3 delay row is not applicable (it was graded
+/// with the τ ≈ 3e-17 s of a fit to the bare airframe).
+#[test]
+fn a_yaw_damper_alone_calls_for_no_pitch_equivalent_system() {
+    use crate::common::run;
+    let fq = |extra: &[&str]| {
+        let mut args = vec![
+            "flying-qualities",
+            "aircraft/a4-skyhawk.toml",
+            "--class",
+            "IV",
+            "--phase",
+            "GA",
+            "--format",
+            "csv",
+        ];
+        args.extend_from_slice(extra);
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let tau_row = |out: &str| -> String {
+        out.lines()
+            .find(|l| l.split(',').nth(1) == Some("tau_e"))
+            .unwrap()
+            .to_string()
+    };
+    let damped = fq(&["--feedback", "rudder=-0.5*r"]);
+    assert!(
+        tau_row(&damped).contains(",not applicable,"),
+        "{}",
+        tau_row(&damped)
+    );
+    let bare = fq(&[]);
+    let rows = |out: &str, q: &str| -> String {
+        out.lines()
+            .find(|l| l.split(',').nth(1) == Some(q))
+            .unwrap()
+            .to_string()
+    };
+    for q in ["wn_sp", "zeta_sp"] {
+        assert_eq!(rows(&damped, q), rows(&bare, q));
+    }
+}
+
 /// `--plot`: the high-order and fitted magnitude and phase of q and n_z, the band between.
 #[test]
 fn the_overlay_figure() {
