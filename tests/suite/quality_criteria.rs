@@ -213,7 +213,13 @@ fn two_real_short_period_roots_are_graded_by_their_equivalent_damping() {
     let r = zeta_of(vec![-9.0, -1.0], &mut d);
     assert!((r.measured.unwrap() - 10.0 / 6.0).abs() < 1e-15);
     assert_eq!(r.level, Some(Level::Two));
-    for roots in [vec![0.5, -3.0], vec![-3.0, 0.5], vec![-1.0, -2.0, -3.0]] {
+    for roots in [
+        vec![0.5, -3.0],
+        vec![-3.0, 0.5],
+        vec![0.0, -3.0],
+        vec![-3.0, 0.0],
+        vec![-1.0, -2.0, -3.0],
+    ] {
         let r = zeta_of(roots.clone(), &mut d);
         assert_eq!(r.level, Some(Level::WorseThanThree), "{roots:?}");
         assert_eq!(r.measured, None);
