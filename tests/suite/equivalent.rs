@@ -388,12 +388,13 @@ fn a_yaw_damper_alone_calls_for_no_pitch_equivalent_system() {
         assert_eq!(code, 0, "{err}");
         out
     };
-    let tau_row = |out: &str| -> String {
+    let rows = |out: &str, q: &str| -> String {
         out.lines()
-            .find(|l| l.split(',').nth(1) == Some("tau_e"))
+            .find(|l| l.split(',').nth(1) == Some(q))
             .unwrap()
             .to_string()
     };
+    let tau_row = |out: &str| rows(out, "tau_e");
     let damped = fq(&["--feedback", "rudder=-0.5*r"]);
     assert!(
         tau_row(&damped).contains(",not applicable,"),
@@ -401,12 +402,6 @@ fn a_yaw_damper_alone_calls_for_no_pitch_equivalent_system() {
         tau_row(&damped)
     );
     let bare = fq(&[]);
-    let rows = |out: &str, q: &str| -> String {
-        out.lines()
-            .find(|l| l.split(',').nth(1) == Some(q))
-            .unwrap()
-            .to_string()
-    };
     for q in ["wn_sp", "zeta_sp"] {
         assert_eq!(rows(&damped, q), rows(&bare, q));
     }

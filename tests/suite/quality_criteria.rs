@@ -188,7 +188,11 @@ fn flight_path_slope_is_gamma_over_speed_in_the_pitch_control_steady_state() {
 }
 
 /// The assessment's row for `quantity`.
-fn row_of(data: &FlightData, m: &Mission, quantity: &str) -> phugoid::quality::CriterionResult {
+pub(crate) fn row_of(
+    data: &FlightData,
+    m: &Mission,
+    quantity: &str,
+) -> phugoid::quality::CriterionResult {
     let a = assess(data, m);
     a.criteria
         .into_iter()

@@ -10,11 +10,11 @@
 
 use phugoid::quality::{
     Category, Class, FlightData, FlightPhase, Level, Mission, ModeData, Oscillation, Standard,
-    StepRoll, assess,
+    StepRoll,
 };
 
 use crate::common::repo_path;
-use crate::quality_criteria::blank;
+use crate::quality_criteria::{blank, row_of};
 
 /// One parsed row of the reference table.
 #[derive(Debug, Clone)]
@@ -241,8 +241,7 @@ fn measured(
 }
 
 fn graded(data: &FlightData, mission: &Mission, quantity: &str) -> (Level, Option<f64>) {
-    let a = assess(data, mission);
-    let c = a.criteria.iter().find(|c| c.quantity == quantity).unwrap();
+    let c = row_of(data, mission, quantity);
     let level = c
         .level
         .unwrap_or_else(|| panic!("{quantity} not graded: {:?}", c.status));

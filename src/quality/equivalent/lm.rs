@@ -209,13 +209,15 @@ mod tests {
     use super::*;
 
     /// Rosenbrock as residuals (10(y − x²), 1 − x): minimum (1, 1).
+    fn rosenbrock(p: &[f64], r: &mut Vec<f64>) {
+        r.clear();
+        r.push(10.0 * (p[1] - p[0] * p[0]));
+        r.push(1.0 - p[0]);
+    }
+
     #[test]
     fn it_finds_the_rosenbrock_minimum() {
-        let f = |p: &[f64], r: &mut Vec<f64>| {
-            r.clear();
-            r.push(10.0 * (p[1] - p[0] * p[0]));
-            r.push(1.0 - p[0]);
-        };
+        let f = rosenbrock;
         let o = minimize(
             f,
             None,
@@ -247,11 +249,7 @@ mod tests {
 
     #[test]
     fn the_iteration_cap_is_reported() {
-        let f = |p: &[f64], r: &mut Vec<f64>| {
-            r.clear();
-            r.push(10.0 * (p[1] - p[0] * p[0]));
-            r.push(1.0 - p[0]);
-        };
+        let f = rosenbrock;
         let o = minimize(
             f,
             None,
