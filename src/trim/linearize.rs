@@ -8,7 +8,12 @@
 //! [`Linearization::accuracy`] estimates the actual error as the largest change of any
 //! entry when the steps are halved (Richardson), relative to the largest entry of its row.
 //! Across a table breakpoint the model has a kink and the derivative is the mean of the
-//! one-sided slopes.
+//! one-sided slopes. The presented models ([`trim_models`], [`jacobian_model`]) use the
+//! halved step alone: the same matrices as [`Linearization::full`], at half the cost.
+//!
+//! The equations are those of a flat Earth: ẋ does not depend on the north and east
+//! positions (Durham eqs. 7.2–7.5 never read them), so their columns of A are zero and are
+//! not differenced.
 
 use nalgebra::DMatrix;
 
@@ -47,6 +52,9 @@ fn jacobians(
     let mut a = DMatrix::zeros(n, n);
     let mut b = DMatrix::zeros(n, m);
     for j in 0..n {
+        if j == dynamics::NORTH || j == dynamics::EAST {
+            continue;
+        }
         let h = factor * x[j].abs().max(state_scale(j));
         let mut xp = x.to_vec();
         let mut xm = x.to_vec();
@@ -92,14 +100,19 @@ fn control_signal(model: &NonlinearModel, j: usize) -> Signal {
     s
 }
 
-/// Linearize ẋ = f(x, u) about (x, u): the full model with all states and controls.
+/// The step factor of the presented Jacobians (the halved step of the accuracy estimate).
+const STEP: f64 = 0.5e-5;
+
+/// Linearize ẋ = f(x, u) about (x, u): the full model with all states and controls, and
+/// the accuracy estimate (twice the model evaluations of [`jacobian_model`]).
 pub fn linearize(
     model: &NonlinearModel,
     x: &[f64],
     u: &[f64],
 ) -> Result<Linearization, DynamicsError> {
-    let (a, b) = jacobians(model, x, u, 1e-5)?;
-    let (a2, b2) = jacobians(model, x, u, 0.5e-5)?;
+    let (a, b) = jacobians(model, x, u, 2.0 * STEP)?;
+    let full = jacobian_model(model, x, u)?;
+    let (a2, b2) = (&full.a, &full.b);
     let mut accuracy: f64 = 0.0;
     for i in 0..a.nrows() {
         let scale = a
@@ -117,6 +130,17 @@ pub fn linearize(
             accuracy = accuracy.max((b[(i, j)] - b2[(i, j)]).abs() / scale);
         }
     }
+    Ok(Linearization { full, accuracy })
+}
+
+/// The full linear model ẋ = A x + B u about (x, u), all states and controls, without the
+/// accuracy estimate: the same matrices as [`linearize`]'s [`Linearization::full`].
+pub fn jacobian_model(
+    model: &NonlinearModel,
+    x: &[f64],
+    u: &[f64],
+) -> Result<StateSpace, DynamicsError> {
+    let (a, b) = jacobians(model, x, u, STEP)?;
     let states = model
         .state_labels()
         .iter()
@@ -130,17 +154,14 @@ pub fn linearize(
         })
         .collect();
     let inputs = (0..u.len()).map(|j| control_signal(model, j)).collect();
-    Ok(Linearization {
-        full: StateSpace {
-            name: "full".to_string(),
-            states,
-            inputs,
-            a: a2,
-            b: b2,
-            time_unit: "s".to_string(),
-            outputs: Vec::new(),
-        },
-        accuracy,
+    Ok(StateSpace {
+        name: "full".to_string(),
+        states,
+        inputs,
+        a,
+        b,
+        time_unit: "s".to_string(),
+        outputs: Vec::new(),
     })
 }
 
@@ -148,9 +169,8 @@ pub fn linearize(
 /// (v, p, r, φ) blocks of a full linearization, with inputs (thrust, pitch) and (roll, yaw)
 /// controls — the shape of [`crate::linear::linearize`] (without engine states). Valid as a decoupled pair when the trim is symmetric
 /// (straight, wings-level, no sideslip); use [`Linearization::full`] otherwise.
-pub fn blocks(model: &NonlinearModel, lin: &Linearization) -> LinearModels {
+pub fn blocks(model: &NonlinearModel, full: &StateSpace) -> LinearModels {
     use crate::effector::ControlRole::*;
-    let full = &lin.full;
     let pick = |name: &str, si: &[usize], roles: &[crate::effector::ControlRole]| {
         let ui: Vec<usize> = roles
             .iter()
@@ -182,10 +202,10 @@ pub fn blocks(model: &NonlinearModel, lin: &Linearization) -> LinearModels {
 
 /// The largest coupling between the longitudinal and lateral-directional blocks of a full
 /// linearization, relative to the largest entry of the row: ≈ 0 when they decouple.
-pub fn coupling(lin: &Linearization) -> f64 {
+pub fn coupling(full: &StateSpace) -> f64 {
     let long = [dynamics::U, dynamics::W, dynamics::Q, dynamics::THETA];
     let lat = [dynamics::V, dynamics::P, dynamics::R, dynamics::PHI];
-    let a = &lin.full.a;
+    let a = &full.a;
     let mut worst: f64 = 0.0;
     for (rows, cols) in [(&long, &lat), (&lat, &long)] {
         for &i in rows.iter() {
@@ -237,8 +257,6 @@ pub struct TrimModels {
     pub models: Vec<StateSpace>,
     /// Largest relative coupling between the blocks ([`coupling`]).
     pub coupling: f64,
-    /// Estimated accuracy of the Jacobians ([`Linearization::accuracy`]).
-    pub accuracy: f64,
 }
 
 /// Which linear models of a trim to present.
@@ -260,20 +278,16 @@ pub fn trim_models(
     shape: Shape,
     units: crate::units::UnitSystem,
 ) -> Result<TrimModels, DynamicsError> {
-    let lin = linearize(model, &trim.state, &trim.controls)?;
-    let coupling = coupling(&lin);
+    let full = jacobian_model(model, &trim.state, &trim.controls)?;
+    let coupling = coupling(&full);
     let models = if shape == Shape::Full || coupling > 1e-2 {
-        vec![crate::linear::convert_units(&lin.full, units)]
+        vec![crate::linear::convert_units(&full, units)]
     } else {
-        let ab = to_alpha_beta(&blocks(model, &lin), trim.airspeed_m_s, trim.alpha_rad);
+        let ab = to_alpha_beta(&blocks(model, &full), trim.airspeed_m_s, trim.alpha_rad);
         vec![
             crate::linear::convert_units(&ab.longitudinal, units),
             crate::linear::convert_units(&ab.lateral, units),
         ]
     };
-    Ok(TrimModels {
-        models,
-        coupling,
-        accuracy: lin.accuracy,
-    })
+    Ok(TrimModels { models, coupling })
 }

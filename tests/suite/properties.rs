@@ -253,7 +253,7 @@ proptest! {
         prop_assert!(t.alpha_rad.abs() < 1e-8, "the reference is the trim: α = {}", t.alpha_rad);
         let lin = trim::linearize::linearize(&model, &t.state, &t.controls)
             .map_err(|e| TestCaseError::fail(e.to_string()))?;
-        let ours = trim::linearize::blocks(&model, &lin);
+        let ours = trim::linearize::blocks(&model, &lin.full);
         matrices_close("long A", &ours.longitudinal.a, &analytic.longitudinal.a)?;
         matrices_close("lat A", &ours.lateral.a, &analytic.lateral.a)?;
         matrices_close("lat B", &ours.lateral.b, &analytic.lateral.b)?;

@@ -282,7 +282,7 @@ fn prony(r: &TimeResponse, from: f64, to: f64, step: usize) -> nalgebra::Complex
 /// The longitudinal block (u, w, q, θ) of the full linearization at the trim, SI.
 fn longitudinal(m: &NonlinearModel, t: &Trim) -> StateSpace {
     let lin = linearize(m, &t.state, &t.controls).unwrap();
-    phugoid::trim::linearize::blocks(m, &lin).longitudinal
+    phugoid::trim::linearize::blocks(m, &lin.full).longitudinal
 }
 
 /// The short-period root of the longitudinal loop `cl` (the complex root of largest

@@ -65,7 +65,7 @@ fn a4_numerical_linearization_equals_analytic() {
         let (x, u) = reference_state(&ac, &m);
         let lin = trim::linearize::linearize(&m, &x, &u).expect("numerical");
         assert!(lin.accuracy < 1e-7, "{file}: accuracy {}", lin.accuracy);
-        let ours = trim::linearize::blocks(&m, &lin);
+        let ours = trim::linearize::blocks(&m, &lin.full);
         assert_matrix_close("long A", &ours.longitudinal.a, &analytic.longitudinal.a);
         assert_matrix_close("lat A", &ours.lateral.a, &analytic.lateral.a);
         assert_matrix_close("lat B", &ours.lateral.b, &analytic.lateral.b);

@@ -147,13 +147,13 @@ fn nominal_trim_linearization_is_accurate_and_decoupled() {
     no_hx.engine_momentum_kg_m2_s = 0.0;
     let lin0 = trim::linearize::linearize(&no_hx, &t.state, &t.controls).expect("linearizes");
     assert!(
-        trim::linearize::coupling(&lin0) < 1e-9,
+        trim::linearize::coupling(&lin0.full) < 1e-9,
         "{}",
-        trim::linearize::coupling(&lin0)
+        trim::linearize::coupling(&lin0.full)
     );
     // Independent check of one entry: ∂q̇/∂elevator = q̄ S c̄ ∂Cm/∂el / Iyy with ∂Cm/∂el from
     // the Cm table between el = −12° and 0° at α = 2.117°: ((−0.009 − 0.107) + t_α(...))/12° .
-    let lon = trim::linearize::blocks(&m, &lin).longitudinal;
+    let lon = trim::linearize::blocks(&m, &lin.full).longitudinal;
     let a_deg = t.alpha_rad.to_degrees();
     let ta = a_deg / 5.0;
     let cm_el_per_deg = ((1.0 - ta) * (-0.009 - 0.107) + ta * (-0.005 - 0.110)) / 12.0;
@@ -177,7 +177,7 @@ fn engine_state_in_the_longitudinal_block() {
     let m = f16();
     let t = trim::trim(&m, &TrimSpec::level(502.0 * FOOT, 0.0)).expect("trims");
     let lin = trim::linearize::linearize(&m, &t.state, &t.controls).expect("linearizes");
-    let lon = trim::linearize::blocks(&m, &lin).longitudinal;
+    let lon = trim::linearize::blocks(&m, &lin.full).longitudinal;
     assert_eq!(lon.states[4].name, "f100_power");
     assert!((lon.a[(4, 4)] + 1.0).abs() < 1e-8, "{}", lon.a[(4, 4)]);
     assert!((lon.b[(4, 0)] - 64.94).abs() < 1e-6, "{}", lon.b[(4, 0)]);
@@ -221,10 +221,40 @@ fn trim_models_decouple_only_when_symmetric() {
     .expect("lin");
     assert_eq!(tm.models.len(), 1);
     assert_eq!(tm.models[0].n_states(), 13);
+    let lin = trim::linearize::linearize(&m, &turn.state, &turn.controls).expect("lin");
     assert!(
-        tm.coupling > 1e-2 && tm.accuracy < 1e-6,
+        tm.coupling > 1e-2 && lin.accuracy < 1e-6,
         "{} {}",
         tm.coupling,
-        tm.accuracy
+        lin.accuracy
     );
+    // The presented model is the halved-step Jacobian of the accuracy estimate, exactly.
+    let full = trim::linearize::jacobian_model(&m, &turn.state, &turn.controls).expect("lin");
+    assert_eq!(full.a, lin.full.a);
+    assert_eq!(full.b, lin.full.b);
+}
+
+/// The linearization does not difference the north and east columns (flat Earth): the
+/// equations of motion must not read those positions. Moving the airplane 100 km leaves
+/// every state derivative unchanged, bit for bit, and the columns are zero.
+#[test]
+fn state_derivatives_do_not_depend_on_north_and_east() {
+    use phugoid::dynamics::{EAST, NORTH};
+    let m = f16();
+    let mut spec = TrimSpec::level(502.0 * FOOT, 10_000.0 * FOOT);
+    spec.bank_rad = Some(30f64.to_radians());
+    let t = trim::trim(&m, &spec).expect("trims");
+    let base = m.evaluate(&t.state, &t.controls).expect("evaluates").xdot;
+    for (j, d) in [(NORTH, 1e5), (EAST, -1e5)] {
+        let mut x = t.state.clone();
+        x[j] += d;
+        assert_eq!(m.evaluate(&x, &t.controls).expect("evaluates").xdot, base);
+    }
+    let lin = trim::linearize::jacobian_model(&m, &t.state, &t.controls).expect("lin");
+    for j in [NORTH, EAST] {
+        assert!(lin.a.column(j).iter().all(|&v| v == 0.0));
+    }
+    // ψ still moves the position rates (eq. 7.5): ∂(east rate)/∂ψ = north rate ≈ V at ψ = 0.
+    let v = 502.0 * FOOT;
+    assert!((lin.a[(EAST, phugoid::dynamics::PSI)] - v).abs() < 0.01 * v);
 }
