@@ -4,7 +4,10 @@
 use serde::Serialize;
 
 use super::{AirData, BodyCoefficients};
-use crate::tables::{Table, TableError};
+use crate::tables::{Cell, MAX_INPUTS, Table, TableError};
+
+/// Shared table inputs located once per evaluation, at most this many (more: none shared).
+const MAX_SHARED: usize = 64;
 
 /// A variable that a table input or a term factor may name. Names carry their unit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -173,7 +176,9 @@ pub enum ForceAxes {
     Stability,
 }
 
-/// Coefficients as sums of terms (index order CX|CD, CY, CZ|CL, Cl, Cm, Cn).
+/// Coefficients as sums of terms (index order CX|CD, CY, CZ|CL, Cl, Cm, Cn). Build it
+/// with [`BuildUp::new`], which finds the inputs the tables share; the fields are read-only
+/// after that.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BuildUp {
     /// The breakpoint tables the terms refer to by index.
@@ -182,17 +187,93 @@ pub struct BuildUp {
     pub axes: ForceAxes,
     /// Terms of the six coefficients; an empty list is a zero coefficient.
     pub coefficients: [Vec<Term>; 6],
+    /// For each table, for each input, its shared input (empty: nothing shared).
+    #[serde(skip)]
+    shared: Vec<Vec<usize>>,
+    /// Whether any term depends on α̇.
+    #[serde(skip)]
+    alpha_dot: bool,
+}
+
+/// The shared inputs of tables: inputs fed by the same variable, with the same breakpoints
+/// and an edge policy that never fails (the located cell is then the same), are one; an
+/// empty list when there are more than [`MAX_SHARED`] or a table has more than
+/// [`MAX_INPUTS`] inputs.
+fn shared_inputs(tables: &[BoundTable]) -> Vec<Vec<usize>> {
+    let mut keys: Vec<(Var, &[f64], crate::tables::Edge)> = Vec::new();
+    let mut out = Vec::with_capacity(tables.len());
+    for t in tables {
+        if t.inputs.len() > MAX_INPUTS || t.table.dimension() != t.inputs.len() {
+            return Vec::new();
+        }
+        let mut groups = Vec::with_capacity(t.inputs.len());
+        for (k, &var) in t.inputs.iter().enumerate() {
+            let key = (var, t.table.breakpoints[k].as_slice(), t.table.edge);
+            let found = (t.table.edge != crate::tables::Edge::Error)
+                .then(|| keys.iter().position(|k| *k == key))
+                .flatten();
+            groups.push(found.unwrap_or_else(|| {
+                keys.push(key);
+                keys.len() - 1
+            }));
+        }
+        out.push(groups);
+    }
+    if keys.len() > MAX_SHARED {
+        return Vec::new();
+    }
+    out
 }
 
 impl BuildUp {
-    /// Whether any term depends on α̇ (then the equations of motion are implicit in α̇).
-    pub fn uses_alpha_dot(&self) -> bool {
+    /// A build-up of `tables` and the terms of the six `coefficients`, force coefficients
+    /// along `axes`.
+    pub fn new(tables: Vec<BoundTable>, axes: ForceAxes, coefficients: [Vec<Term>; 6]) -> Self {
         let uses = |v: &Var| *v == Var::AlphaDotHat;
-        self.coefficients
+        let alpha_dot = coefficients
             .iter()
             .flatten()
             .any(|t| t.factors.iter().any(uses))
-            || self.tables.iter().any(|t| t.inputs.iter().any(uses))
+            || tables.iter().any(|t| t.inputs.iter().any(uses));
+        BuildUp {
+            shared: shared_inputs(&tables),
+            tables,
+            axes,
+            coefficients,
+            alpha_dot,
+        }
+    }
+
+    /// Whether any term depends on α̇ (then the equations of motion are implicit in α̇).
+    pub fn uses_alpha_dot(&self) -> bool {
+        self.alpha_dot
+    }
+
+    /// Table `ti` at this condition, each shared input located once per evaluation
+    /// (`cells`): the same value as [`BoundTable::eval`].
+    fn eval_table(
+        &self,
+        ti: usize,
+        a: &AirData,
+        controls: &[f64],
+        cells: &mut [Option<Cell>; MAX_SHARED],
+    ) -> Result<f64, TableError> {
+        let t = &self.tables[ti];
+        let Some(groups) = self.shared.get(ti) else {
+            return t.eval(a, controls);
+        };
+        let mut located = [(0usize, 0f64, false); MAX_INPUTS];
+        for (k, &g) in groups.iter().enumerate() {
+            located[k] = match cells[g] {
+                Some(c) => c,
+                None => {
+                    let c = t.table.locate(k, t.inputs[k].value(a, controls))?;
+                    cells[g] = Some(c);
+                    c
+                }
+            };
+        }
+        Ok(t.table.interpolate(&located[..groups.len()]))
     }
 
     /// The first table input outside its breakpoints at this condition, as (table, input
@@ -224,6 +305,7 @@ impl BuildUp {
     ) -> Result<BodyCoefficients, TableError> {
         let mut c = [0.0; 6];
         let mut table_values: [Option<f64>; 32] = [None; 32];
+        let mut cells: [Option<Cell>; MAX_SHARED] = [None; MAX_SHARED];
         for (k, terms) in self.coefficients.iter().enumerate() {
             let mut sum = 0.0;
             for term in terms {
@@ -238,7 +320,7 @@ impl BuildUp {
                     let tv = match table_values.get(ti).copied().flatten() {
                         Some(x) => x,
                         None => {
-                            let x = self.tables[ti].eval(a, controls)?;
+                            let x = self.eval_table(ti, a, controls, &mut cells)?;
                             if ti < table_values.len() {
                                 table_values[ti] = Some(x);
                             }

@@ -605,11 +605,7 @@ impl Context<'_> {
             },
             geometry,
             atmosphere,
-            aero: AeroModel::BuildUp(BuildUp {
-                tables,
-                axes,
-                coefficients,
-            }),
+            aero: AeroModel::BuildUp(BuildUp::new(tables, axes, coefficients)),
             engines,
             engine_momentum_kg_m2_s: units.value_to_si(
                 self.finite(

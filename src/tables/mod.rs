@@ -120,6 +120,13 @@ impl crate::error::Classify for TableError {
     }
 }
 
+/// Inputs interpolated without allocation (more go through a general path).
+pub const MAX_INPUTS: usize = 8;
+
+/// Where an input lies in its breakpoints: the cell's lower index, the fraction in the cell
+/// (edge policy applied) and whether the input has a single breakpoint.
+pub type Cell = (usize, f64, bool);
+
 /// A gridded table f(x_1, …, x_d).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table {
@@ -189,21 +196,22 @@ impl Table {
             });
         }
         // Cell index and fraction per input; at most 8 inputs on the stack.
-        const MAX_D: usize = 8;
-        if d > MAX_D {
+        if d > MAX_INPUTS {
             return self.eval_general(x);
         }
-        let mut idx = [0usize; MAX_D];
-        let mut frac = [0f64; MAX_D];
-        let mut single = [false; MAX_D];
+        let mut cells = [(0usize, 0f64, false); MAX_INPUTS];
         for k in 0..d {
-            let (i, t, one) = self.locate(k, x[k])?;
-            idx[k] = i;
-            frac[k] = t;
-            single[k] = one;
+            cells[k] = self.locate(k, x[k])?;
         }
+        Ok(self.interpolate(&cells[..d]))
+    }
+
+    /// The multilinear interpolant from each input's cell, fraction and single-breakpoint
+    /// flag (as [`Table::locate`] gives them; at most [`MAX_INPUTS`] inputs, one per input).
+    pub fn interpolate(&self, cells: &[Cell]) -> f64 {
+        let d = cells.len();
         // Strides of the row-major layout.
-        let mut stride = [1usize; MAX_D];
+        let mut stride = [1usize; MAX_INPUTS];
         for k in (0..d.saturating_sub(1)).rev() {
             stride[k] = stride[k + 1] * self.breakpoints[k + 1].len();
         }
@@ -212,24 +220,24 @@ impl Table {
             let mut w = 1.0;
             let mut offset = 0;
             let mut skip = false;
-            for k in 0..d {
+            for (k, &(i, t, single)) in cells.iter().enumerate() {
                 let hi = (corner >> k) & 1 == 1;
-                if single[k] {
+                if single {
                     if hi {
                         skip = true;
                         break;
                     }
-                    offset += idx[k] * stride[k];
+                    offset += i * stride[k];
                     continue;
                 }
-                w *= if hi { frac[k] } else { 1.0 - frac[k] };
-                offset += (idx[k] + usize::from(hi)) * stride[k];
+                w *= if hi { t } else { 1.0 - t };
+                offset += (i + usize::from(hi)) * stride[k];
             }
             if !skip && w != 0.0 {
                 sum += w * self.values[offset];
             }
         }
-        Ok(sum)
+        sum
     }
 
     fn eval_general(&self, x: &[f64]) -> Result<f64, TableError> {
@@ -263,8 +271,9 @@ impl Table {
         Ok(sum)
     }
 
-    /// Cell (lower index), fraction and "single breakpoint" flag of input `k` at `x`.
-    fn locate(&self, k: usize, x: f64) -> Result<(usize, f64, bool), TableError> {
+    /// Cell (lower index), fraction and "single breakpoint" flag of input `k` at `x`, with
+    /// the edge policy applied.
+    pub fn locate(&self, k: usize, x: f64) -> Result<Cell, TableError> {
         if !x.is_finite() {
             return Err(TableError::InputNotFinite { input: k, value: x });
         }
