@@ -351,3 +351,101 @@ impl BuildUp {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tables::Edge;
+
+    fn air(alpha_deg: f64, beta_deg: f64) -> AirData {
+        AirData {
+            airspeed_m_s: 150.0,
+            alpha_rad: alpha_deg.to_radians(),
+            beta_rad: beta_deg.to_radians(),
+            alpha_dot_rad_s: 0.0,
+            p: 0.1,
+            q: 0.05,
+            r: -0.02,
+            mach: 0.45,
+            altitude_m: 3000.0,
+            qbar_pa: 1e4,
+            density_kg_m3: 0.9,
+            span_m: 9.0,
+            chord_m: 3.0,
+        }
+    }
+
+    fn table(name: &str, bps: Vec<Vec<f64>>, edge: Edge, inputs: Vec<Var>) -> BoundTable {
+        let n: usize = bps.iter().map(Vec::len).product();
+        let values = (0..n).map(|i| ((i * 7919) % 113) as f64 * 0.01 - 0.5).collect();
+        BoundTable {
+            table: Table::new(name, bps, values, edge).unwrap(),
+            inputs,
+        }
+    }
+
+    /// Shared inputs change nothing: each coefficient equals the sum of its terms with
+    /// every table evaluated on its own, bit for bit, inside, at and outside the data.
+    #[test]
+    fn shared_inputs_give_each_table_its_own_value() {
+        let alpha: Vec<f64> = (0..12).map(|i| -10.0 + 5.0 * i as f64).collect();
+        let beta = vec![-30.0, -10.0, 0.0, 10.0, 30.0];
+        let tables = vec![
+            table("a", vec![alpha.clone()], Edge::Linear, vec![Var::AlphaDeg]),
+            table("b", vec![alpha.clone()], Edge::Linear, vec![Var::AlphaDeg]),
+            table("c", vec![alpha.clone()], Edge::Clamp, vec![Var::AlphaDeg]),
+            table(
+                "d",
+                vec![beta.clone(), alpha.clone()],
+                Edge::Linear,
+                vec![Var::BetaDeg, Var::AlphaDeg],
+            ),
+            table(
+                "e",
+                vec![beta.clone(), alpha.clone()],
+                Edge::Linear,
+                vec![Var::AbsBetaDeg, Var::AlphaDeg],
+            ),
+        ];
+        let shared = shared_inputs(&tables);
+        // a, b and d's α are one input; c (clamped) and e's |β| are their own.
+        assert_eq!(shared, vec![vec![0], vec![0], vec![1], vec![2, 0], vec![3, 0]]);
+        let term = |t: usize, factors: Vec<Var>| Term {
+            gain: 1.0 + t as f64,
+            factors,
+            tables: vec![t],
+        };
+        let coefficients = [
+            vec![term(0, vec![]), term(3, vec![Var::Qhat])],
+            vec![term(1, vec![])],
+            vec![term(2, vec![]), term(4, vec![])],
+            vec![term(3, vec![]), term(0, vec![Var::Phat])],
+            vec![term(4, vec![Var::Rhat])],
+            vec![],
+        ];
+        let b = BuildUp::new(tables, ForceAxes::Body, coefficients);
+        for (al, be) in [(3.3, 4.0), (-10.0, 0.0), (47.5, -35.0), (-12.0, 31.0)] {
+            let a = air(al, be);
+            let got = b.coefficients(&a, &[]).unwrap();
+            let direct = |k: usize| -> f64 {
+                b.coefficients[k]
+                    .iter()
+                    .map(|t| {
+                        let f: f64 = t.factors.iter().map(|v| v.value(&a, &[])).product();
+                        let tv: f64 = t
+                            .tables
+                            .iter()
+                            .map(|&i| b.tables[i].eval(&a, &[]).unwrap())
+                            .product();
+                        t.gain * f * tv
+                    })
+                    .sum()
+            };
+            assert_eq!(
+                [got.cx, got.cy, got.cz, got.c_roll, got.cm, got.cn],
+                [direct(0), direct(1), direct(2), direct(3), direct(4), direct(5)],
+                "alpha {al}, beta {be}"
+            );
+        }
+    }
+}
