@@ -7,7 +7,7 @@ use super::{AirData, BodyCoefficients};
 use crate::tables::{Cell, MAX_INPUTS, Table, TableError};
 
 /// Shared table inputs located once per evaluation, at most this many (more: none shared).
-const MAX_SHARED: usize = 64;
+const MAX_SHARED: usize = 16;
 
 /// A variable that a table input or a term factor may name. Names carry their unit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -51,21 +51,22 @@ fn jacobians(
     let m = u.len();
     let mut a = DMatrix::zeros(n, n);
     let mut b = DMatrix::zeros(n, m);
+    let mut xs = x.to_vec();
     for j in 0..n {
         if j == dynamics::NORTH || j == dynamics::EAST {
             continue;
         }
         let h = factor * x[j].abs().max(state_scale(j));
-        let mut xp = x.to_vec();
-        let mut xm = x.to_vec();
-        xp[j] += h;
-        xm[j] -= h;
-        let fp = model.evaluate(&xp, u)?.xdot;
-        let fm = model.evaluate(&xm, u)?.xdot;
+        xs[j] = x[j] + h;
+        let fp = model.evaluate(&xs, u)?.xdot;
+        xs[j] = x[j] - h;
+        let fm = model.evaluate(&xs, u)?.xdot;
+        xs[j] = x[j];
         for i in 0..n {
             a[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
+    let mut us = u.to_vec();
     for j in 0..m {
         let s = match model.controls[j].kind {
             ControlKind::Angle => 0.01,
@@ -73,12 +74,11 @@ fn jacobians(
             ControlKind::Force => 1.0,
         };
         let h = factor * u[j].abs().max(s);
-        let mut up = u.to_vec();
-        let mut um = u.to_vec();
-        up[j] += h;
-        um[j] -= h;
-        let fp = model.evaluate(x, &up)?.xdot;
-        let fm = model.evaluate(x, &um)?.xdot;
+        us[j] = u[j] + h;
+        let fp = model.evaluate(x, &us)?.xdot;
+        us[j] = u[j] - h;
+        let fm = model.evaluate(x, &us)?.xdot;
+        us[j] = u[j];
         for i in 0..n {
             b[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
