@@ -156,6 +156,8 @@ pub struct Stream {
 
 enum Sink {
     Stdout(std::io::BufWriter<std::io::Stdout>),
+    /// An existing file continued in place (`sweep --resume`).
+    Append(std::io::BufWriter<std::fs::File>, PathBuf),
     File {
         writer: std::io::BufWriter<std::fs::File>,
         tmp: PathBuf,
@@ -203,6 +205,31 @@ impl Stream {
         })
     }
 
+    /// Continue the existing file `target` in place: cut it to its first `keep` bytes, then
+    /// append (not atomic: every write ends on a whole row, and an interruption leaves the
+    /// rows written so far).
+    pub fn append(target: &Path, keep: u64) -> Result<Stream, Failure> {
+        check_not_input(target)?;
+        let shown = target.display();
+        let file = std::fs::OpenOptions::new()
+            .write(true)
+            .open(target)
+            .and_then(|mut f| {
+                use std::io::Seek;
+                f.set_len(keep)?;
+                f.seek(std::io::SeekFrom::End(0))?;
+                Ok(f)
+            })
+            .map_err(|e| Failure::input(format!("cannot write {shown}: {e}")))?;
+        Ok(Stream {
+            sink: Sink::Append(
+                std::io::BufWriter::with_capacity(1 << 16, file),
+                target.to_path_buf(),
+            ),
+            closed: false,
+        })
+    }
+
     /// Write text; a closed stdout pipe is not an error (the rest is dropped).
     pub fn write(&mut self, text: &str) -> Result<(), Failure> {
         if self.closed {
@@ -210,6 +237,7 @@ impl Stream {
         }
         let r = match &mut self.sink {
             Sink::Stdout(w) => w.write_all(text.as_bytes()),
+            Sink::Append(w, _) => w.write_all(text.as_bytes()),
             Sink::File { writer, .. } => writer.write_all(text.as_bytes()),
         };
         match r {
@@ -236,6 +264,10 @@ impl Stream {
                 }
                 _ => Ok(()),
             },
+            Sink::Append(w, target) => w
+                .flush()
+                .and_then(|()| w.get_ref().sync_all())
+                .map_err(|e| Failure::analysis(format!("cannot write {}: {e}", target.display()))),
             Sink::File {
                 writer,
                 tmp,

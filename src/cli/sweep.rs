@@ -10,6 +10,7 @@ use clap::Args;
 
 use super::output::{self, Stream};
 use super::{Failure, LawArgs, TrimOption, choice};
+use super::{interrupt, resume};
 use phugoid::quality::{Category, Class, FlightPhase, Mission, Request, SpeedRange, Standard};
 use phugoid::report::sweep::{Layout, Summary, SweepFormat};
 use phugoid::report::{self, Value};
@@ -88,6 +89,12 @@ pub struct SweepArgs {
     /// SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set. `phugoid merge` joins them.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
+    /// Continue the interrupted sweep written to FILE (csv or jsonl): the rows already
+    /// there are checked to be this sweep's and kept, the rest are computed and appended;
+    /// the file ends as an uninterrupted run would have written it. Give the same command
+    /// as the interrupted run plus --resume (instead of -o FILE).
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<std::path::PathBuf>,
     /// Run a sweep of more than 10^9 conditions.
     #[arg(long)]
     pub yes: bool,
@@ -339,6 +346,14 @@ fn build(args: &SweepArgs) -> Result<(Sweep, String), Failure> {
     Ok((sweep, sweep::fingerprint(&refs)))
 }
 
+/// Whether two paths name the same file (or the same path when one does not exist).
+fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    }
+}
+
 /// The first line of a shard: what it is a part of.
 fn shard_line(
     format: SweepFormat,
@@ -403,17 +418,60 @@ pub fn run(
         return Err(Failure::input("--jobs 0: give at least one thread"));
     }
     let streamed = args.format != SweepFormat::Table && !args.summary;
-    let mut out = if streamed {
-        Some(Stream::open(output_file)?)
-    } else {
-        None
+    let mut header = String::new();
+    if let (true, Some(s)) = (streamed, shard) {
+        header.push_str(&shard_line(args.format, &id, s, &rows, total));
+    }
+    if let (true, SweepFormat::Csv) = (streamed, args.format) {
+        header.push_str(&layout.csv_header());
+    }
+    let existing = match &args.resume {
+        None => None,
+        Some(path) => {
+            if !streamed {
+                return Err(Failure::input(
+                    "--resume continues a streamed sweep: --format csv or jsonl, without --summary",
+                ));
+            }
+            if output_file.is_some_and(|o| !same_file(o, path)) {
+                return Err(Failure::input(
+                    "--resume FILE writes to FILE: give no -o (or the same file)",
+                ));
+            }
+            let e = resume::read(path, &header, rows.clone(), args.format, &sweep, &layout)?;
+            Some((path.clone(), e))
+        }
     };
-    if let (Some(o), Some(s)) = (&mut out, shard) {
-        o.write(&shard_line(args.format, &id, s, &rows, total))?;
-    }
-    if let (Some(o), SweepFormat::Csv) = (&mut out, args.format) {
-        o.write(&layout.csv_header())?;
-    }
+    let (start, next) = existing
+        .as_ref()
+        .map_or((rows.start, rows.start), |(_, e)| (e.start, e.next));
+    let mut out = match (&existing, streamed) {
+        (None, true) => {
+            let mut o = Stream::open(output_file)?;
+            o.write(&header)?;
+            Some(o)
+        }
+        _ => None,
+    };
+    // A resumed file is only touched once the rows computed again match it.
+    let mut pending = existing
+        .as_ref()
+        .map(|(p, e)| (p.clone(), e.keep, e.write_header));
+    let stop = if streamed {
+        interrupt::catch()
+    } else {
+        &std::sync::atomic::AtomicBool::new(false)
+    };
+    let progress = if streamed {
+        interrupt::Progress::new(rows.end - next)
+    } else {
+        interrupt::Progress::new(0)
+    };
+    let resume_shown = args
+        .resume
+        .as_ref()
+        .map_or(String::new(), |p| p.display().to_string());
+    let tail: &[String] = existing.as_ref().map_or(&[], |(_, e)| &e.tail);
     let mut table = report::DataTable {
         title: format!(
             "{}: sweep of {} conditions",
@@ -442,16 +500,37 @@ pub fn run(
             })
             .collect()
     };
-    sweep::run_blocks(rows.clone(), jobs, compute, |block| {
+    let mut row = start;
+    sweep::run_blocks_until(start..rows.end, jobs, stop, compute, |block| {
         for (cells, line, fail, iters) in block {
+            row += 1;
+            if row - 1 < next {
+                if tail[(row - 1 - start) as usize] != line {
+                    return Err(Failure::input(format!(
+                        "--resume {resume_shown}: row {} differs from the row this sweep \
+                         computes (another aircraft file, trim condition, analysis or phugoid \
+                         version?); the file is left as it is",
+                        row - 1
+                    )));
+                }
+                continue;
+            }
             failed += u64::from(fail);
             if iters > 0 {
                 trims += 1;
                 iterations += iters as u64;
             }
+            if let Some((path, keep, write_header)) = pending.take() {
+                let mut o = Stream::append(&path, keep)?;
+                if write_header {
+                    o.write(&header)?;
+                }
+                out = Some(o);
+            }
             match (&mut out, &mut summary) {
                 (Some(o), _) => {
                     o.write(&line)?;
+                    progress.inc(1);
                     if o.is_closed() {
                         return Ok(false);
                     }
@@ -469,7 +548,19 @@ pub fn run(
         }
         Ok::<bool, Failure>(true)
     })?;
-    let n = rows.end - rows.start;
+    progress.clear();
+    if let Some((path, keep, write_header)) = pending.take()
+        && (write_header || row >= rows.end)
+    {
+        // Nothing new to add, or interrupted before: the file still drops a partial line
+        // or gets its header when the sweep is complete.
+        let mut o = Stream::append(&path, keep)?;
+        if write_header {
+            o.write(&header)?;
+        }
+        out = Some(o);
+    }
+    let n = row.max(next) - next;
     if sweep.trims() && trims > 0 {
         eprintln!(
             "note: {trims} trims in {iterations} iterations ({:.1} per trim; each block of {} \
@@ -485,6 +576,29 @@ pub fn run(
     }
     if let Some(o) = out {
         o.finish()?;
+    }
+    if let Some((name, code)) = interrupt::caught() {
+        let done = row.max(next) - rows.start;
+        let dest = match (&existing, output_file) {
+            (Some((p, _)), _) => p.display().to_string(),
+            (None, Some(p)) => p.display().to_string(),
+            (None, None) => "stdout".to_string(),
+        };
+        let again = match dest.as_str() {
+            "stdout" => "the file stdout went to".to_string(),
+            d => d.to_string(),
+        };
+        return Err(Failure {
+            code,
+            message: format!(
+                "interrupted by {name}: {done} of {} rows written to {dest} (whole rows, in \
+                 order); continue with the same command and --resume {again}",
+                rows.end - rows.start
+            ),
+            partial: None,
+        });
+    }
+    if streamed {
         return Ok(None);
     }
     let shown = match &summary {

@@ -174,8 +174,9 @@ impl Layout {
         }
     }
 
-    /// The cells of one row (as long as [`Layout::columns`]).
-    pub fn cells(&self, c: &Condition, o: &Outcome) -> Vec<Value> {
+    /// The leading cells of a row that name its condition (index, sample, axis values,
+    /// drawn dispersions): what `sweep --resume` checks in the rows of a file.
+    pub fn condition_cells(&self, c: &Condition) -> Vec<Value> {
         let mut row: Vec<Value> = Vec::with_capacity(self.columns.len());
         row.push(Value::Number(c.index as f64));
         if self.samples {
@@ -185,6 +186,12 @@ impl Layout {
             row.push(Value::Number(axis_value(k, v, self.units)));
         }
         row.extend(c.varied.iter().take(self.varied).map(|&v| Value::Number(v)));
+        row
+    }
+
+    /// The cells of one row (as long as [`Layout::columns`]).
+    pub fn cells(&self, c: &Condition, o: &Outcome) -> Vec<Value> {
+        let mut row = self.condition_cells(c);
         match &o.failure {
             Some(f) => {
                 row.push(Value::Text(f.stage.name().to_string()));

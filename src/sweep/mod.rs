@@ -21,7 +21,7 @@ mod summary;
 pub use axis::{Axis, AxisKey, TrimKey, file_number};
 pub use evaluate::{Analyses, Condition, Failed, Outcome, Stage, Sweep};
 pub use random::{Apply, Distribution, SplitMix64, Vary};
-pub use run::{BLOCK, Shard, run_blocks, shard_range};
+pub use run::{BLOCK, Shard, run_blocks, run_blocks_until, shard_range};
 pub use summary::{fingerprint, quantile};
 
 use crate::error::{Classify, ErrorKind};

@@ -1,6 +1,7 @@
 //! Evaluation in deterministic blocks, in parallel, delivered in order.
 
 use std::ops::Range;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 
@@ -67,12 +68,27 @@ pub fn shard_range(total: u64, shard: Shard) -> Range<u64> {
 /// `jobs` threads, and hand each block's results to `sink` in row order; `sink` returns
 /// `false` to stop early (e.g. the reader closed the pipe). At most
 /// `jobs × 8` blocks are held at once.
-pub fn run_blocks<T, E, C, S>(
+pub fn run_blocks<T, E, C, S>(rows: Range<u64>, jobs: usize, compute: C, sink: S) -> Result<(), E>
+where
+    T: Send,
+    C: Fn(Range<u64>) -> T + Sync,
+    S: FnMut(T) -> Result<bool, E>,
+{
+    run_blocks_until(rows, jobs, &AtomicBool::new(false), compute, sink).map(|_| ())
+}
+
+/// [`run_blocks`] that also stops when `stop` becomes true (an interruption, set from a
+/// signal handler or another thread): no block is started after that, and the blocks
+/// already computed are handed to `sink` up to the first one that was not, so that the
+/// rows delivered are always the first rows of `rows`, whole blocks, in order. Returns the
+/// end of the rows delivered (`rows.end` when every block was).
+pub fn run_blocks_until<T, E, C, S>(
     rows: Range<u64>,
     jobs: usize,
+    stop: &AtomicBool,
     compute: C,
     mut sink: S,
-) -> Result<(), E>
+) -> Result<u64, E>
 where
     T: Send,
     C: Fn(Range<u64>) -> T + Sync,
@@ -84,27 +100,30 @@ where
         .build()
         .ok();
     let wave = (jobs * WAVE_PER_JOB) as u64;
+    let stopped = || stop.load(Ordering::SeqCst);
+    let one = |b: &Range<u64>| (!stopped()).then(|| compute(b.clone()));
     let mut next = rows.start;
-    while next < rows.end {
+    while next < rows.end && !stopped() {
         let blocks: Vec<Range<u64>> = (0..wave)
             .map(|i| next + i * BLOCK)
             .take_while(|&s| s < rows.end)
             .map(|s| s..(s + BLOCK).min(rows.end))
             .collect();
-        next = blocks.last().map_or(rows.end, |b| b.end);
-        let results: Vec<T> = match (&pool, jobs) {
-            (Some(pool), j) if j > 1 => {
-                pool.install(|| blocks.par_iter().map(|b| compute(b.clone())).collect())
-            }
-            _ => blocks.iter().map(|b| compute(b.clone())).collect(),
+        let results: Vec<Option<T>> = match (&pool, jobs) {
+            (Some(pool), j) if j > 1 => pool.install(|| blocks.par_iter().map(one).collect()),
+            _ => blocks.iter().map(one).collect(),
         };
-        for r in results {
+        for (b, r) in blocks.iter().zip(results) {
+            let Some(r) = r else {
+                return Ok(next);
+            };
+            next = b.end;
             if !sink(r)? {
-                return Ok(());
+                return Ok(next);
             }
         }
     }
-    Ok(())
+    Ok(next)
 }
 
 #[cfg(test)]
@@ -152,5 +171,40 @@ mod tests {
             .unwrap();
             assert_eq!(seen, (0..100).collect::<Vec<_>>());
         }
+    }
+
+    #[test]
+    fn a_stop_delivers_whole_blocks_from_the_start_in_order() {
+        for jobs in [1, 2, 3] {
+            let stop = AtomicBool::new(false);
+            let mut seen = Vec::new();
+            let end = run_blocks_until::<_, (), _, _>(
+                0..10_000,
+                jobs,
+                &stop,
+                |r| {
+                    if r.start >= 5 * BLOCK {
+                        stop.store(true, Ordering::SeqCst);
+                    }
+                    r.collect::<Vec<u64>>()
+                },
+                |v| {
+                    seen.extend(v);
+                    Ok(true)
+                },
+            )
+            .unwrap();
+            assert_eq!(seen, (0..end).collect::<Vec<_>>());
+            // One thread stops right after the block that asked to; more threads may also
+            // have skipped earlier blocks of the same wave, never delivered.
+            assert!(end < 10_000 && end % BLOCK == 0, "{end}");
+            if jobs == 1 {
+                assert_eq!(end, 6 * BLOCK);
+            }
+        }
+        // Stopped before the start: nothing.
+        let stop = AtomicBool::new(true);
+        let end = run_blocks_until::<u64, (), _, _>(16..64, 2, &stop, |r| r.start, |_| Ok(true));
+        assert_eq!(end, Ok(16));
     }
 }
