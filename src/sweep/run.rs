@@ -197,7 +197,7 @@ mod tests {
             assert_eq!(seen, (0..end).collect::<Vec<_>>());
             // One thread stops right after the block that asked to; more threads may also
             // have skipped earlier blocks of the same wave, never delivered.
-            assert!(end < 10_000 && end % BLOCK == 0, "{end}");
+            assert!(end < 10_000 && end.is_multiple_of(BLOCK), "{end}");
             if jobs == 1 {
                 assert_eq!(end, 6 * BLOCK);
             }

@@ -278,7 +278,10 @@ fn sigint_writes_the_rows_done_renames_the_file_and_exits_130() {
     assert_eq!(names, ["long.csv"], "no temporary file is left");
     assert!(text.ends_with('\n'), "whole rows only");
     let rows = text.lines().count() - 1;
-    assert!(rows >= 93 && rows % 16 == 0, "{rows} rows: whole blocks");
+    assert!(
+        rows >= 93 && rows.is_multiple_of(16),
+        "{rows} rows: whole blocks"
+    );
     let first = first_rows("csv");
     assert!(
         text.starts_with(&first),
