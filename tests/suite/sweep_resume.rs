@@ -334,3 +334,37 @@ fn sigterm_ends_a_stream_to_stdout_on_a_whole_row_and_exits_143() {
         "{err}"
     );
 }
+
+/// The progress bar is drawn on a terminal (a pseudo-terminal from util-linux `script`)
+/// and nowhere else: a piped stderr only has the closing note.
+#[test]
+fn a_progress_bar_shows_on_a_terminal_only() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p.csv");
+    let mut a = args("csv", &["-o", &out.display().to_string()]);
+    let (c, _, e) = run_owned(&a);
+    assert_eq!(c, 0, "{e}");
+    assert!(
+        e.lines().all(|l| l.starts_with("note: ")) && !e.contains("rows/s"),
+        "{e}"
+    );
+    if Command::new("script").arg("--version").output().is_err() {
+        eprintln!("note: no `script` command: the terminal half of this test is skipped");
+        return;
+    }
+    a.insert(0, env!("CARGO_BIN_EXE_phugoid").to_string());
+    let line: Vec<String> = a.iter().map(|s| format!("'{s}'")).collect();
+    // indicatif draws nothing on a `dumb` terminal or without TERM (as CI may run).
+    let tty = Command::new("script")
+        .current_dir(repo_path(""))
+        .env("TERM", "xterm")
+        .args(["-qec", &line.join(" "), "/dev/null"])
+        .output()
+        .unwrap();
+    let shown = String::from_utf8_lossy(&tty.stdout);
+    assert_eq!(tty.status.code(), Some(0), "{shown}");
+    assert!(
+        shown.contains("/62 rows") && shown.contains("rows/s"),
+        "{shown}"
+    );
+}
