@@ -32,6 +32,7 @@ mod interrupt;
 mod inversion;
 mod linearize;
 mod man;
+mod merge;
 mod modes;
 mod orbital;
 mod output;
@@ -278,7 +279,7 @@ enum Command {
         phugoid merge part-1.csv part-2.csv part-3.csv part-4.csv > sweep.csv\n      \
             the rows of 4 shards (`phugoid sweep ... --format csv --shard K/4 > part-K.csv`) in order, the header once;\n      \
             the result is byte for byte the output of the sweep run as one process")]
-    Merge(sweep::MergeArgs),
+    Merge(merge::MergeArgs),
     /// Inertia tensor in body, stability, principal or Euler-angle axes; principal moments and the angles to the principal axes (Durham §5.4, problems 5.8-5.9).
     #[command(after_help = "Examples:\n  \
         phugoid inertia aircraft/a4-skyhawk.toml\n      \
@@ -564,7 +565,7 @@ pub fn run() -> i32 {
         },
         Command::Merge(args) => {
             streamed = true;
-            sweep::merge(&args, cli.output_file.as_deref()).map(|()| String::new())
+            merge::merge(&args, cli.output_file.as_deref()).map(|()| String::new())
         }
         Command::Linearize(args) => linearize::run(&args),
         Command::Modes(args) => modes::run(&args),
