@@ -1,15 +1,15 @@
 //! `phugoid sweep`: many flight conditions — the product of `--over` axes, a table of
 //! `--cases`, or Monte Carlo `--samples` of `--vary` dispersions — each trimmed,
 //! linearized and analysed, streamed one row per condition in a fixed order, in parallel
-//! (`--jobs`), optionally as one `--shard` of several; and `phugoid merge`, which joins the
-//! shards back into the single-process output.
-
-use std::io::BufRead;
+//! (`--jobs`), optionally as one `--shard` of several, stopped on a whole row by Ctrl-C or
+//! SIGTERM (src/cli/interrupt.rs) and continued by `--resume FILE` (src/cli/resume.rs);
+//! `phugoid merge` (src/cli/merge.rs) joins the shards back into the single-process output.
 
 use clap::Args;
 
 use super::output::{self, Stream};
 use super::{Failure, LawArgs, TrimOption, choice};
+use super::{interrupt, resume};
 use phugoid::quality::{Category, Class, FlightPhase, Mission, Request, SpeedRange, Standard};
 use phugoid::report::sweep::{Layout, Summary, SweepFormat};
 use phugoid::report::{self, Value};
@@ -88,6 +88,12 @@ pub struct SweepArgs {
     /// SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set. `phugoid merge` joins them.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
+    /// Continue the interrupted sweep written to FILE (csv or jsonl): the rows already
+    /// there are checked to be this sweep's and kept, the rest are computed and appended;
+    /// the file ends as an uninterrupted run would have written it. Give the same command
+    /// as the interrupted run plus --resume (instead of -o FILE).
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<std::path::PathBuf>,
     /// Run a sweep of more than 10^9 conditions.
     #[arg(long)]
     pub yes: bool,
@@ -97,13 +103,6 @@ pub struct SweepArgs {
     /// Output format: table (small sweeps), csv or jsonl (streamed).
     #[arg(long, value_parser = choice::<SweepFormat>(), ignore_case = true, default_value = "table")]
     pub format: SweepFormat,
-}
-
-#[derive(Args)]
-pub struct MergeArgs {
-    /// The shards (`phugoid sweep --shard K/N` outputs), in any order.
-    #[arg(required = true)]
-    pub shards: Vec<std::path::PathBuf>,
 }
 
 /// The analyses named by `--analysis`.
@@ -339,6 +338,14 @@ fn build(args: &SweepArgs) -> Result<(Sweep, String), Failure> {
     Ok((sweep, sweep::fingerprint(&refs)))
 }
 
+/// Whether two paths name the same file (or the same path when one does not exist).
+fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    }
+}
+
 /// The first line of a shard: what it is a part of.
 fn shard_line(
     format: SweepFormat,
@@ -403,17 +410,60 @@ pub fn run(
         return Err(Failure::input("--jobs 0: give at least one thread"));
     }
     let streamed = args.format != SweepFormat::Table && !args.summary;
-    let mut out = if streamed {
-        Some(Stream::open(output_file)?)
-    } else {
-        None
+    let mut header = String::new();
+    if let (true, Some(s)) = (streamed, shard) {
+        header.push_str(&shard_line(args.format, &id, s, &rows, total));
+    }
+    if let (true, SweepFormat::Csv) = (streamed, args.format) {
+        header.push_str(&layout.csv_header());
+    }
+    let existing = match &args.resume {
+        None => None,
+        Some(path) => {
+            if !streamed {
+                return Err(Failure::input(
+                    "--resume continues a streamed sweep: --format csv or jsonl, without --summary",
+                ));
+            }
+            if output_file.is_some_and(|o| !same_file(o, path)) {
+                return Err(Failure::input(
+                    "--resume FILE writes to FILE: give no -o (or the same file)",
+                ));
+            }
+            let e = resume::read(path, &header, rows.clone(), args.format, &sweep, &layout)?;
+            Some((path.clone(), e))
+        }
     };
-    if let (Some(o), Some(s)) = (&mut out, shard) {
-        o.write(&shard_line(args.format, &id, s, &rows, total))?;
-    }
-    if let (Some(o), SweepFormat::Csv) = (&mut out, args.format) {
-        o.write(&layout.csv_header())?;
-    }
+    let (start, next) = existing
+        .as_ref()
+        .map_or((rows.start, rows.start), |(_, e)| (e.start, e.next));
+    let mut out = match (&existing, streamed) {
+        (None, true) => {
+            let mut o = Stream::open(output_file)?;
+            o.write(&header)?;
+            Some(o)
+        }
+        _ => None,
+    };
+    // A resumed file is only touched once the rows computed again match it.
+    let mut pending = existing
+        .as_ref()
+        .map(|(p, e)| (p.clone(), e.keep, e.write_header));
+    let stop = if streamed {
+        interrupt::catch()
+    } else {
+        &std::sync::atomic::AtomicBool::new(false)
+    };
+    let progress = if streamed {
+        interrupt::Progress::new(rows.end - next)
+    } else {
+        interrupt::Progress::new(0)
+    };
+    let resume_shown = args
+        .resume
+        .as_ref()
+        .map_or(String::new(), |p| p.display().to_string());
+    let tail: &[String] = existing.as_ref().map_or(&[], |(_, e)| &e.tail);
     let mut table = report::DataTable {
         title: format!(
             "{}: sweep of {} conditions",
@@ -442,16 +492,37 @@ pub fn run(
             })
             .collect()
     };
-    sweep::run_blocks(rows.clone(), jobs, compute, |block| {
+    let mut row = start;
+    sweep::run_blocks_until(start..rows.end, jobs, stop, compute, |block| {
         for (cells, line, fail, iters) in block {
+            row += 1;
+            if row - 1 < next {
+                if tail[(row - 1 - start) as usize] != line {
+                    return Err(Failure::input(format!(
+                        "--resume {resume_shown}: row {} differs from the row this sweep \
+                         computes (another aircraft file, trim condition, analysis or phugoid \
+                         version?); the file is left as it is",
+                        row - 1
+                    )));
+                }
+                continue;
+            }
             failed += u64::from(fail);
             if iters > 0 {
                 trims += 1;
                 iterations += iters as u64;
             }
+            if let Some((path, keep, write_header)) = pending.take() {
+                let mut o = Stream::append(&path, keep)?;
+                if write_header {
+                    o.write(&header)?;
+                }
+                out = Some(o);
+            }
             match (&mut out, &mut summary) {
                 (Some(o), _) => {
                     o.write(&line)?;
+                    progress.inc(1);
                     if o.is_closed() {
                         return Ok(false);
                     }
@@ -469,7 +540,19 @@ pub fn run(
         }
         Ok::<bool, Failure>(true)
     })?;
-    let n = rows.end - rows.start;
+    progress.clear();
+    if let Some((path, keep, write_header)) = pending.take()
+        && (write_header || row >= rows.end)
+    {
+        // Nothing new to add, or interrupted before: the file still drops a partial line
+        // or gets its header when the sweep is complete.
+        let mut o = Stream::append(&path, keep)?;
+        if write_header {
+            o.write(&header)?;
+        }
+        out = Some(o);
+    }
+    let n = row.max(next) - next;
     if sweep.trims() && trims > 0 {
         eprintln!(
             "note: {trims} trims in {iterations} iterations ({:.1} per trim; each block of {} \
@@ -485,6 +568,29 @@ pub fn run(
     }
     if let Some(o) = out {
         o.finish()?;
+    }
+    if let Some((name, code)) = interrupt::caught() {
+        let done = row.max(next) - rows.start;
+        let dest = match (&existing, output_file) {
+            (Some((p, _)), _) => p.display().to_string(),
+            (None, Some(p)) => p.display().to_string(),
+            (None, None) => "stdout".to_string(),
+        };
+        let again = match dest.as_str() {
+            "stdout" => "the file stdout went to".to_string(),
+            d => d.to_string(),
+        };
+        return Err(Failure {
+            code,
+            message: format!(
+                "interrupted by {name}: {done} of {} rows written to {dest} (whole rows, in \
+                 order); continue with the same command and --resume {again}",
+                rows.end - rows.start
+            ),
+            partial: None,
+        });
+    }
+    if streamed {
         return Ok(None);
     }
     let shown = match &summary {
@@ -502,136 +608,4 @@ pub fn run(
             shown.rows.iter().map(|r| l.jsonl_row(r)).collect()
         }
     }))
-}
-
-/// The metadata of a shard's first line.
-#[derive(serde::Deserialize)]
-struct ShardMeta {
-    sweep: String,
-    shard: u64,
-    of: u64,
-    first: u64,
-    end: u64,
-    total: u64,
-}
-
-#[derive(serde::Deserialize)]
-struct JsonShard {
-    phugoid_shard: ShardMeta,
-}
-
-/// `phugoid merge`: the shards of one sweep, checked and joined in order.
-pub fn merge(args: &MergeArgs, output_file: Option<&std::path::Path>) -> Result<(), Failure> {
-    let mut shards: Vec<(ShardMeta, bool, std::path::PathBuf)> = Vec::new();
-    for path in &args.shards {
-        let shown = path.display().to_string();
-        output::register_input(path);
-        let file = std::fs::File::open(path)
-            .map_err(|e| Failure::input(format!("cannot read {shown}: {e}")))?;
-        let mut first = String::new();
-        std::io::BufReader::new(file)
-            .read_line(&mut first)
-            .map_err(|e| Failure::input(format!("cannot read {shown}: {e}")))?;
-        let not_shard = || {
-            Failure::input(format!(
-                "{shown}: not a shard of `phugoid sweep --shard K/N`"
-            ))
-        };
-        let (meta, csv) = if let Some(m) = first.strip_prefix("# phugoid-shard ") {
-            (
-                serde_json::from_str::<ShardMeta>(m.trim()).map_err(|_| not_shard())?,
-                true,
-            )
-        } else {
-            let j: JsonShard = serde_json::from_str(first.trim()).map_err(|_| not_shard())?;
-            (j.phugoid_shard, false)
-        };
-        shards.push((meta, csv, path.clone()));
-    }
-    shards.sort_by_key(|(m, _, _)| m.shard);
-    let (m0, csv0, p0) = &shards[0];
-    for (m, csv, p) in &shards {
-        if m.sweep != m0.sweep || m.of != m0.of || m.total != m0.total || csv != csv0 {
-            return Err(Failure::input(format!(
-                "{} and {} are shards of different sweeps",
-                p0.display(),
-                p.display()
-            )));
-        }
-    }
-    let n = m0.of;
-    let have: Vec<u64> = shards.iter().map(|(m, _, _)| m.shard).collect();
-    for w in have.windows(2) {
-        if w[0] == w[1] {
-            return Err(Failure::input(format!("shard {}/{n} is given twice", w[0])));
-        }
-    }
-    let missing: Vec<String> = (1..=n)
-        .filter(|k| !have.contains(k))
-        .map(|k| format!("{k}/{n}"))
-        .collect();
-    if !missing.is_empty() {
-        return Err(Failure::input(format!(
-            "missing shard(s): {}",
-            missing.join(", ")
-        )));
-    }
-    let mut next = 0;
-    for (m, _, p) in &shards {
-        if m.first != next || m.end < m.first {
-            return Err(Failure::input(format!(
-                "{}: rows {}..{} do not follow row {next}",
-                p.display(),
-                m.first,
-                m.end
-            )));
-        }
-        next = m.end;
-    }
-    if next != m0.total {
-        return Err(Failure::input(format!(
-            "the shards end at row {next} of {}",
-            m0.total
-        )));
-    }
-    let mut out = Stream::open(output_file)?;
-    let mut header: Option<String> = None;
-    for (m, csv, p) in &shards {
-        let shown = p.display().to_string();
-        let file = std::fs::File::open(p)
-            .map_err(|e| Failure::input(format!("cannot read {shown}: {e}")))?;
-        let mut count = 0u64;
-        for (i, line) in std::io::BufReader::new(file).lines().enumerate() {
-            let line = line.map_err(|e| Failure::input(format!("cannot read {shown}: {e}")))?;
-            if i == 0 {
-                continue;
-            }
-            if *csv && i == 1 {
-                match &header {
-                    Some(h) if *h != line => {
-                        return Err(Failure::input(format!(
-                            "{shown}: its columns differ from the first shard's"
-                        )));
-                    }
-                    Some(_) => continue,
-                    None => {
-                        header = Some(line.clone());
-                    }
-                }
-            } else {
-                count += 1;
-            }
-            out.write(&line)?;
-            out.write("\n")?;
-        }
-        if count != m.end - m.first {
-            return Err(Failure::input(format!(
-                "{shown}: {count} rows, expected {} (rows {}..{}): an unfinished shard?",
-                m.end - m.first,
-                m.first,
-                m.end
-            )));
-        }
-    }
-    out.finish()
 }
