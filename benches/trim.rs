@@ -47,6 +47,22 @@ fn linearize_f16_502_ft_s(b: Bencher) {
     });
 }
 
+/// The presented model alone (the halved step, no accuracy estimate): what `trim_models`,
+/// `modes --trim` and `sweep` compute.
+#[divan::bench]
+fn jacobian_f16_502_ft_s(b: Bencher) {
+    let m = model("aircraft/f16.toml");
+    let t = trim::trim(&m, &TrimSpec::level(502.0 * FOOT, 0.0)).expect("trims");
+    b.bench(|| {
+        trim::linearize::jacobian_model(
+            black_box(&m),
+            black_box(&t.state),
+            black_box(&t.controls),
+        )
+        .expect("linearizes")
+    });
+}
+
 #[divan::bench]
 fn sweep_f16_table_3_6_2(b: Bencher) {
     let m = model("aircraft/f16.toml");

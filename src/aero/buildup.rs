@@ -377,7 +377,9 @@ mod tests {
 
     fn table(name: &str, bps: Vec<Vec<f64>>, edge: Edge, inputs: Vec<Var>) -> BoundTable {
         let n: usize = bps.iter().map(Vec::len).product();
-        let values = (0..n).map(|i| ((i * 7919) % 113) as f64 * 0.01 - 0.5).collect();
+        let values = (0..n)
+            .map(|i| ((i * 7919) % 113) as f64 * 0.01 - 0.5)
+            .collect();
         BoundTable {
             table: Table::new(name, bps, values, edge).unwrap(),
             inputs,
@@ -409,7 +411,10 @@ mod tests {
         ];
         let shared = shared_inputs(&tables);
         // a, b and d's α are one input; c (clamped) and e's |β| are their own.
-        assert_eq!(shared, vec![vec![0], vec![0], vec![1], vec![2, 0], vec![3, 0]]);
+        assert_eq!(
+            shared,
+            vec![vec![0], vec![0], vec![1], vec![2, 0], vec![3, 0]]
+        );
         let term = |t: usize, factors: Vec<Var>| Term {
             gain: 1.0 + t as f64,
             factors,
@@ -443,7 +448,14 @@ mod tests {
             };
             assert_eq!(
                 [got.cx, got.cy, got.cz, got.c_roll, got.cm, got.cn],
-                [direct(0), direct(1), direct(2), direct(3), direct(4), direct(5)],
+                [
+                    direct(0),
+                    direct(1),
+                    direct(2),
+                    direct(3),
+                    direct(4),
+                    direct(5)
+                ],
                 "alpha {al}, beta {be}"
             );
         }

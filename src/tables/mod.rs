@@ -209,6 +209,29 @@ impl Table {
     /// The multilinear interpolant from each input's cell, fraction and single-breakpoint
     /// flag (as [`Table::locate`] gives them; at most [`MAX_INPUTS`] inputs, one per input).
     pub fn interpolate(&self, cells: &[Cell]) -> f64 {
+        // One and two inputs (every bundled table) in straight lines: the corners, weights
+        // and sums of the general loop below, in its order.
+        match *cells {
+            [(i, t, false)] => corner_sum(&[(1.0 - t, i), (t, i + 1)], &self.values),
+            [(i0, t0, false), (i1, t1, false)] => {
+                let n1 = self.breakpoints[1].len();
+                let base = i0 * n1 + i1;
+                corner_sum(
+                    &[
+                        ((1.0 - t0) * (1.0 - t1), base),
+                        (t0 * (1.0 - t1), base + n1),
+                        ((1.0 - t0) * t1, base + 1),
+                        (t0 * t1, base + n1 + 1),
+                    ],
+                    &self.values,
+                )
+            }
+            _ => self.interpolate_general(cells),
+        }
+    }
+
+    /// [`Table::interpolate`] by the loop over the 2^d corners, for any d ≤ [`MAX_INPUTS`].
+    fn interpolate_general(&self, cells: &[Cell]) -> f64 {
         let d = cells.len();
         // Strides of the row-major layout.
         let mut stride = [1usize; MAX_INPUTS];
@@ -303,6 +326,17 @@ impl Table {
         }
         Ok((i, t, false))
     }
+}
+
+/// Σ w·f over the corners (weight, offset), skipping zero weights as the general loop does.
+fn corner_sum(corners: &[(f64, usize)], values: &[f64]) -> f64 {
+    let mut sum = 0.0;
+    for &(w, offset) in corners {
+        if w != 0.0 {
+            sum += w * values[offset];
+        }
+    }
+    sum
 }
 
 /// A 2-D grid read from CSV: the header row holds the column breakpoints after a label
@@ -419,6 +453,43 @@ mod tests {
             }
         }
         Table::new("t", vec![xs, ys], v, edge).unwrap()
+    }
+
+    /// The one- and two-input straight lines give the corner loop's value bit for bit,
+    /// inside, on breakpoints, at a single breakpoint and outside (both edge policies).
+    #[test]
+    fn straight_line_interpolation_is_the_corner_loop() {
+        let xs: Vec<f64> = vec![-10.0, -5.0, 0.0, 7.5, 20.0];
+        let ys: Vec<f64> = vec![0.0, 0.3, 0.9];
+        let v1: Vec<f64> = xs.iter().map(|x| (0.37 * x).sin()).collect();
+        let v2: Vec<f64> = (0..15)
+            .map(|i| ((i * 37) % 11) as f64 * 0.1 - 0.4)
+            .collect();
+        for edge in [Edge::Linear, Edge::Clamp] {
+            let one = Table::new("one", vec![xs.clone()], v1.clone(), edge).unwrap();
+            let two = Table::new("two", vec![xs.clone(), ys.clone()], v2.clone(), edge).unwrap();
+            for x in [-12.0, -10.0, -7.3, 0.0, 3.1, 7.5, 19.99, 20.0, 25.0] {
+                let c = [one.locate(0, x).unwrap()];
+                assert_eq!(one.interpolate(&c), one.interpolate_general(&c), "{x}");
+                for y in [-0.1, 0.0, 0.2, 0.3, 0.9, 1.4] {
+                    let c = [two.locate(0, x).unwrap(), two.locate(1, y).unwrap()];
+                    assert_eq!(two.interpolate(&c), two.interpolate_general(&c), "{x} {y}");
+                }
+            }
+        }
+        // A single-breakpoint input takes the general path.
+        let single = Table::new(
+            "s",
+            vec![vec![1.0], ys.clone()],
+            vec![1.0, 2.0, 4.0],
+            Edge::Linear,
+        )
+        .unwrap();
+        let c = [
+            single.locate(0, 5.0).unwrap(),
+            single.locate(1, 0.6).unwrap(),
+        ];
+        assert_eq!(single.interpolate(&c), 3.0);
     }
 
     #[test]
