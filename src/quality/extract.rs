@@ -2,7 +2,7 @@
 //! [`crate::modes`]), n/α and 1/T_θ2 by the literal 8785C definition, the flight-path
 //! slope, and simulated step-roll and full-roll-control responses.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 use super::criteria::{self, Category, Class, SpeedRange};
 use super::{FlightData, ModeData, Oscillation, RollTime, StepRoll};
@@ -275,19 +275,26 @@ fn flight_path_slope(ss: &StateSpace) -> Result<f64, String> {
     Ok(dgamma_deg / du_kt)
 }
 
-/// The states x_k of ẋ = A x + B u from x(0) = 0 under a constant `u` on input `input`,
-/// every `dt`, for `steps` steps (the shared zero-order-hold discretization).
-fn simulate(ss: &StateSpace, input: usize, u: f64, dt: f64, steps: usize) -> Vec<DVector<f64>> {
+/// State `state` of ẋ = A x + B u, x_k from x(0) = 0 under a constant `u` on input
+/// `input`, every `dt`, for `steps` steps (the shared zero-order-hold discretization).
+fn simulate(
+    ss: &StateSpace,
+    input: usize,
+    u: f64,
+    dt: f64,
+    steps: usize,
+    state: usize,
+) -> Vec<f64> {
     let b = DMatrix::from_fn(ss.n_states(), 1, |i, _| ss.b[(i, input)]);
     let zoh = ZeroOrderHold::new(&ss.a, &b, dt);
     let mut x = vec![0.0; ss.n_states()];
     let mut next = x.clone();
     let mut out = Vec::with_capacity(steps + 1);
-    out.push(DVector::from_column_slice(&x));
+    out.push(x[state]);
     for _ in 0..steps {
         zoh.step(&x, &[u], &mut next);
         std::mem::swap(&mut x, &mut next);
-        out.push(DVector::from_column_slice(&x));
+        out.push(x[state]);
     }
     out
 }
@@ -301,8 +308,7 @@ fn step_roll(ss: &StateSpace) -> Result<StepRoll, String> {
     let il = input_index(ss, SignalKind::RollControl).ok_or("no roll-control input (aileron)")?;
     let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
     let dt = 0.01;
-    let hist = simulate(ss, il, sign, dt, 1000);
-    let p: Vec<f64> = hist.iter().map(|x| x[ip]).collect();
+    let p = simulate(ss, il, sign, dt, 1000, ip);
     if p.iter().any(|v| !v.is_finite()) {
         return Err("the step-roll simulation diverged".into());
     }
@@ -346,11 +352,11 @@ fn roll_time(ss: &StateSpace, opts: &ExtractOptions) -> Result<RollTime, String>
     )?;
     let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
     let dt = 0.005;
-    let hist = simulate(ss, il, sign * delta_rad / kin, dt, 2000);
+    let phi = simulate(ss, il, sign * delta_rad / kin, dt, 2000, iphi);
     let target = requirement.bank_deg.to_radians();
     let mut time_s = None;
-    for k in 1..hist.len() {
-        let (a, b) = (hist[k - 1][iphi] * kphi * sign, hist[k][iphi] * kphi * sign);
+    for k in 1..phi.len() {
+        let (a, b) = (phi[k - 1] * kphi * sign, phi[k] * kphi * sign);
         if b >= target {
             time_s = Some(dt * ((k - 1) as f64 + (target - a) / (b - a)));
             break;
