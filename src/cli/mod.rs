@@ -38,6 +38,7 @@ mod root_locus;
 mod rotate;
 mod simulate;
 mod sweep;
+mod table;
 mod transfer;
 mod trim;
 
@@ -303,6 +304,24 @@ enum Command {
         principal values eq. 3.12); Euler parameters q0 = cos(eta/2), (q1,q2,q3) = e sin(eta/2), \
         q0 >= 0; body rates are {omega_21}_2. Bare angles are degrees, bare rates deg/s.")]
     Rotate(rotate::RotateArgs),
+    /// Interpolation in 1-D and 2-D tables of aerodynamic data with the nonlinear model's own tables, and least-squares polynomial fits with residuals (Durham §6.5, problems 6.3-6.4).
+    #[command(after_help = "Examples:\n  \
+        phugoid table tables/durham-problem-6-3.csv --at alpha=12deg --fit polynomial:2\n      \
+            problem 6.3: C_D at 12 deg by linear interpolation (0.0506) and from the least-squares quadratic\n  \
+        phugoid table tables/durham-problem-6-4.csv --at alpha=8deg,mach=0.72\n      \
+            problem 6.4: bilinear interpolation in alpha and Mach (0.04172)\n  \
+        phugoid table aircraft/f16/CM_alpha_de.csv --at alpha=-10..45deg:5deg,de=-5deg --format csv\n      \
+            Stevens & Lewis F-16 Cm(alpha, de) along alpha: de_deg, alpha_deg, value, outside\n  \
+        phugoid table aircraft/f16/damp_3rdEd_Morelli_corrected.csv --at alpha=50deg\n      \
+            the nine damping derivatives (named rows) beyond the last breakpoint: extrapolated, with a warning\n  \
+        phugoid table tables/durham-problem-6-3.csv --fit polynomial:3 --format json\n      \
+            coefficients c0..c3, residual at each breakpoint, RMS and largest residual\n\n\
+        Layouts (docs/output.md): 1-D `alpha_deg,CD,...` with one row per breakpoint; a grid \
+        `ROW\\COLUMN,c1,c2,...` whose rows start with a row breakpoint (2-D, f(row, column)) or \
+        a name (each named row a 1-D table over the column breakpoints). Headers are name_unit \
+        (alpha_deg); bare numbers in --at are in that unit. Outside the breakpoints --edge linear \
+        (default) extends the end cell, as the F-16 model does.")]
+    Table(table::TableArgs),
     /// Write a commented starter aircraft file that loads as it is.
     #[command(after_help = "Examples:\n  \
         phugoid init my-aircraft.toml && phugoid linearize my-aircraft.toml\n      \
@@ -579,6 +598,7 @@ pub fn run() -> i32 {
         Command::Simulate(args) => simulate::run(&args),
         Command::Inertia(args) => inertia::run(&args),
         Command::Rotate(args) => rotate::run(&args),
+        Command::Table(args) => table::run(&args),
         Command::Init(args) => init::run(&args),
         Command::Completions(args) => completions::run(&args),
         Command::Man(args) => man::run(&args),

@@ -12,6 +12,9 @@
 
 use serde::Serialize;
 
+pub mod data;
+pub mod fit;
+
 /// What a table does when an input lies outside its breakpoints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -176,6 +179,17 @@ impl Table {
     /// Number of inputs d.
     pub fn dimension(&self) -> usize {
         self.breakpoints.len()
+    }
+
+    /// The inputs (indices) of `x` that lie outside their breakpoints, where the edge policy
+    /// decides the value.
+    pub fn outside(&self, x: &[f64]) -> Vec<usize> {
+        x.iter()
+            .zip(&self.breakpoints)
+            .enumerate()
+            .filter(|(_, (v, bp))| **v < bp[0] || **v > bp[bp.len() - 1])
+            .map(|(k, _)| k)
+            .collect()
     }
 
     /// Multilinear interpolation at `x` (one value per input), with the edge policy.

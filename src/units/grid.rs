@@ -221,6 +221,52 @@ impl ValueList {
         }
         Ok(ranges.iter().flat_map(|r| r.values()).collect())
     }
+
+    /// The values in the unit labelled `unit` (a table's breakpoint unit: `deg`, `ft`,
+    /// `1`, …), bare numbers in the unit written elsewhere in the list or else in `unit`
+    /// itself; at most [`MAX_POINTS`] in all.
+    ///
+    /// ```
+    /// use phugoid::units::ValueList;
+    /// let a = ValueList::parse("-10..0:5, 0.1rad").unwrap().in_unit("deg").unwrap();
+    /// assert_eq!(a[..3], [-10.0, -5.0, 0.0]);
+    /// assert!((a[3] - 0.1f64.to_degrees()).abs() < 1e-12);
+    /// ```
+    pub fn in_unit(&self, unit: &str) -> Result<Vec<f64>, ValuesError> {
+        let written = self.written_unit();
+        let conv = |q: &Quantity, borrow: Option<Quantity>| -> Result<f64, ValuesError> {
+            Ok(borrow.map_or(*q, |u| q.with_unit_of(&u)).in_unit(unit)?)
+        };
+        let mut count = 0.0;
+        let mut ranges = Vec::with_capacity(self.items.len());
+        for item in &self.items {
+            let r = match item {
+                Item::One(q) => {
+                    let v = conv(q, written)?;
+                    Range::new(v, v, 1.0)?
+                }
+                Item::Range(a, b, c) => {
+                    let (a, b, c) = (conv(a, written)?, conv(b, written)?, conv(c, written)?);
+                    Range::new(a, b, c).map_err(|e| match e {
+                        ValuesError::TooMany { count, .. } => ValuesError::TooMany {
+                            text: self.text.clone(),
+                            count,
+                        },
+                        _ => ValuesError::Direction(self.text.clone()),
+                    })?
+                }
+            };
+            count += r.len() as f64;
+            ranges.push(r);
+        }
+        if count > MAX_POINTS as f64 {
+            return Err(ValuesError::TooMany {
+                text: self.text.clone(),
+                count,
+            });
+        }
+        Ok(ranges.iter().flat_map(|r| r.values()).collect())
+    }
 }
 
 #[cfg(test)]

@@ -379,12 +379,28 @@ pub fn check_unit_label(label: &str) -> Result<(), Option<&'static str>> {
 /// assert!(parse_in_unit("5ft", "rad").is_err());
 /// ```
 pub fn parse_in_unit(text: &str, unit: &str) -> Result<f64, QuantityError> {
-    let q = Quantity::parse(text)?;
+    Quantity::parse(text)?.in_unit(unit)
+}
+
+impl Quantity {
+    /// The value in the unit labelled `unit` (`deg`, `ft/s`, `1`, …): a bare number is
+    /// already in that unit; a number with a unit is converted when the dimensions agree
+    /// (see [`parse_in_unit`]).
+    pub fn in_unit(&self, unit: &str) -> Result<f64, QuantityError> {
+        in_unit(*self, unit)
+    }
+}
+
+fn in_unit(q: Quantity, unit: &str) -> Result<f64, QuantityError> {
     let Some(i) = q.unit else {
         return Ok(q.value);
     };
     let given = &UNITS[i];
     match lookup(unit) {
+        // The same unit (`30deg` for a table in deg) keeps the number exactly.
+        Some(j) if UNITS[j].to_si == given.to_si && UNITS[j].dimension == given.dimension => {
+            Ok(q.value)
+        }
         Some(j) if UNITS[j].dimension == given.dimension => {
             Ok(q.value * given.to_si / UNITS[j].to_si)
         }

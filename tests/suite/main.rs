@@ -47,6 +47,7 @@ mod simulate_nesc;
 mod simulate_nonlinear;
 mod state_space_outputs;
 mod sweep;
+mod table_cli;
 mod test_strength;
 mod textbook_keys;
 mod transfer;
