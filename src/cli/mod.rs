@@ -103,6 +103,8 @@ enum Command {
             eigenvectors with u/V, q c/2V, ... (§10.1.3) and the sensitivity matrix (eq. 9.13)\n  \
         phugoid modes aircraft/a4-skyhawk.toml --approximations\n      \
             §9.4.2 and literal (eqs. 10.1-10.6) approximations beside the exact roots\n  \
+        phugoid modes aircraft/a4-skyhawk.toml --approximations --eigenvectors --model-name lateral\n      \
+            each approximation's eigenvector (beta, r; p; phi) beside the exact one on the same states\n  \
         phugoid modes aircraft/a4-skyhawk.toml --model-name longitudinal --response 2 --duration 120s --format csv\n      \
             time history of the phugoid alone (x(0) = Re v, eq. 9.8)\n  \
         phugoid modes aircraft/a4-skyhawk.toml --modal-form\n      \

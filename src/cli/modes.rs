@@ -16,7 +16,9 @@ pub struct ModesArgs {
     /// Analyse only the model with this name (e.g. longitudinal, lateral).
     #[arg(long)]
     model_name: Option<String>,
-    /// Show the eigenvectors (largest entry 1) in rectangular and polar form.
+    /// Show the eigenvectors (largest entry 1) in rectangular and polar form; with
+    /// --approximations also each approximation's eigenvector beside the exact one on the
+    /// same states (Durham problem 10.5).
     #[arg(long)]
     eigenvectors: bool,
     /// Scale the eigenvector states as in Durham §10.1.3 (u/V, q c/2V, p b/2V, r b/2V).
@@ -61,6 +63,9 @@ struct ModesModelJson {
     response: Option<phugoid::state_space::TimeResponse>,
     #[serde(skip_serializing_if = "Option::is_none")]
     modal_form: Option<phugoid::modes::ModalForm>,
+    /// With --approximations --eigenvectors.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    approximation_eigenvectors: Vec<phugoid::modes::ApproximateEigenvector>,
 }
 
 #[derive(Serialize)]
@@ -113,7 +118,7 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
         );
     }
     let scaling = scaling.filter(|_| args.scaled);
-    let mut tables: Vec<Vec<phugoid::report::DataTable>> = vec![Vec::new(); 6];
+    let mut tables: Vec<Vec<phugoid::report::DataTable>> = vec![Vec::new(); 7];
     let mut modal_tables = Vec::new();
     let mut json = Vec::new();
     for ss in &models {
@@ -170,6 +175,15 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
                 &approximations,
             ));
         }
+        let approximation_eigenvectors = if args.approximations && args.eigenvectors {
+            let v = modes::approximation_eigenvectors(&analysis, &approximations, scaling.as_ref());
+            tables[6].push(phugoid::report::modes::approximation_eigenvector_table(
+                &analysis, &v,
+            ));
+            v
+        } else {
+            Vec::new()
+        };
         if let Some(r) = &response {
             tables[4].push(phugoid::report::time_response_table(
                 r,
@@ -194,6 +208,7 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
             approximations,
             response,
             modal_form,
+            approximation_eigenvectors,
         });
     }
     if let Some(path) = &args.plot {
@@ -218,11 +233,19 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
         Format::Table => {
             let heading = flight_condition_line(&aircraft, units);
             tables[5] = modal_tables;
+            // The approximations' eigenvectors after the approximations.
+            let beside = std::mem::take(&mut tables[6]);
+            tables.insert(4, beside);
             let all: Vec<_> = tables.into_iter().flatten().collect();
             Ok(format!("{heading}\n\n{}", report::render_tables(&all)))
         }
         Format::Csv => {
-            // One flat table: the modes, or the single detail table asked for.
+            // One flat table: the modes, or the single detail table asked for;
+            // --eigenvectors with --approximations is the side-by-side table.
+            if args.eigenvectors && args.approximations {
+                tables[1].clear();
+                tables[3].clear();
+            }
             let pick = single_detail(
                 &tables,
                 "--eigenvectors, --sensitivity, --approximations, --response, --modal-form",

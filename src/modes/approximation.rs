@@ -25,6 +25,10 @@ pub struct Approximation {
     pub exact: Option<Root>,
     /// |λ̃ − λ| / |λ| (relative error of the root), when matched.
     pub error: Option<f64>,
+    /// Whether `matrix` is in SI units (the literal approximations) rather than the model's
+    /// own (§9.4.2, taken from A).
+    #[serde(skip)]
+    pub matrix_si: bool,
 }
 
 /// Numerical approximations of every mode by Durham's §9.4.2 procedure: states whose
@@ -129,6 +133,7 @@ pub fn numerical_approximations(
             root: best.into(),
             exact: Some(mode.eigenvalue),
             error: relative_error(best, exact),
+            matrix_si: false,
         });
     }
     (out, warnings)

@@ -315,6 +315,7 @@ pub fn match_literal(
                 root: l.root,
                 exact: exact.map(|m| m.eigenvalue),
                 error: exact.and_then(|m| relative_error(l.root.complex(), m.eigenvalue.complex())),
+                matrix_si: true,
             }
         })
         .collect()

@@ -17,7 +17,8 @@
 //!
 //! Files: [`analysis`] (eigen-decomposition, sensitivity, metrics), [`identify`] (naming the
 //! modes), [`eigenvectors`] (scaled eigenvectors), [`approximation`] (§9.4.2 numerical
-//! approximations), [`literal`] (eqs. 10.1–10.6), [`response`] (eq. 9.8 initial-condition
+//! approximations), [`literal`] (eqs. 10.1–10.6), [`approx_eigenvectors`] (their
+//! eigenvectors beside the exact ones), [`response`] (eq. 9.8 initial-condition
 //! response). The tables of these results are built in `crate::report::modes`.
 //!
 //! [`identify`]: mod@identify
@@ -30,6 +31,7 @@ use crate::eigen::EigenError;
 use crate::state_space::Signal;
 
 pub mod analysis;
+pub mod approx_eigenvectors;
 pub mod approximation;
 pub mod eigenvectors;
 pub mod identify;
@@ -38,6 +40,7 @@ pub mod modal_form;
 pub mod response;
 
 pub use analysis::analyze;
+pub use approx_eigenvectors::{ApproximateEigenvector, approximation_eigenvectors};
 pub use approximation::{Approximation, numerical_approximations};
 pub use eigenvectors::{Scaling, eigenvector};
 pub use identify::{COUPLED_SHARE, GROUP_SHARE, SINGLE_SHARE, identify, participation_text};

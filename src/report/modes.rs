@@ -120,6 +120,70 @@ pub fn eigenvector_table(a: &ModalAnalysis, scaling: Option<&Scaling>) -> DataTa
     t
 }
 
+/// Column names of [`approximation_eigenvector_table`].
+pub const APPROXIMATION_EIGENVECTOR_COLUMNS: [&str; 15] = [
+    "model",
+    "mode",
+    "name",
+    "method",
+    "state",
+    "unit",
+    "scaled",
+    "approx_re",
+    "approx_im",
+    "approx_magnitude",
+    "approx_phase_deg",
+    "exact_re",
+    "exact_im",
+    "exact_magnitude",
+    "exact_phase_deg",
+];
+
+/// Rectangular and polar parts of an eigenvector entry (phase 0 for a zero entry).
+fn polar(r: &Root) -> [Value; 4] {
+    let z = r.complex();
+    let phase = if z.norm() == 0.0 {
+        0.0
+    } else {
+        z.arg().to_degrees()
+    };
+    [z.re, z.im, z.norm(), phase].map(Value::Number)
+}
+
+/// The approximations' eigenvectors beside the exact ones on the same states, each with
+/// its largest entry on those states 1 (Durham problem 10.5); one row per approximation and
+/// state.
+pub fn approximation_eigenvector_table(
+    a: &ModalAnalysis,
+    vectors: &[ApproximateEigenvector],
+) -> DataTable {
+    let mut t = DataTable::new(
+        format!(
+            "Eigenvectors of the approximations of the {} model beside the exact ones \
+             (largest entry on the approximation's states 1)",
+            a.model
+        ),
+        &APPROXIMATION_EIGENVECTOR_COLUMNS,
+    );
+    for v in vectors {
+        for k in 0..v.states.len() {
+            let mut row: Vec<Value> = vec![
+                a.model.as_str().into(),
+                Value::Text(v.mode.to_string()),
+                v.kind.label().into(),
+                v.method.as_str().into(),
+                v.states[k].as_str().into(),
+                v.units[k].as_str().into(),
+                if v.scaled[k] { "yes" } else { "no" }.into(),
+            ];
+            row.extend(polar(&v.approximate[k]));
+            row.extend(polar(&v.exact[k]));
+            t.rows.push(row);
+        }
+    }
+    t
+}
+
 /// The sensitivity matrix of eq. 9.13 (rows normalized), one row per state and one column
 /// per eigenvalue (`lambda_1`, `lambda_2`, …; the title names the mode of each). Empty rows
 /// for a defective model.

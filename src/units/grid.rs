@@ -228,9 +228,11 @@ impl ValueList {
     ///
     /// ```
     /// use phugoid::units::ValueList;
-    /// let a = ValueList::parse("-10..0:5, 0.1rad").unwrap().in_unit("deg").unwrap();
-    /// assert_eq!(a[..3], [-10.0, -5.0, 0.0]);
-    /// assert!((a[3] - 0.1f64.to_degrees()).abs() < 1e-12);
+    /// let a = ValueList::parse("-10..0:5").unwrap().in_unit("deg").unwrap();
+    /// assert_eq!(a, [-10.0, -5.0, 0.0]);
+    /// // A unit written anywhere in the list is the unit of its bare numbers too.
+    /// let b = ValueList::parse("0.1rad, 0.2").unwrap().in_unit("deg").unwrap();
+    /// assert!((b[1] - 0.2f64.to_degrees()).abs() < 1e-12);
     /// ```
     pub fn in_unit(&self, unit: &str) -> Result<Vec<f64>, ValuesError> {
         let written = self.written_unit();

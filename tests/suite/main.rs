@@ -3,6 +3,7 @@
 mod aircraft_files;
 mod aircraft_schema;
 mod allocation;
+mod approx_eigenvectors_cli;
 mod atmosphere;
 mod bad_corpus;
 mod cli_ergonomics;
