@@ -3,6 +3,7 @@
 mod aircraft_files;
 mod aircraft_schema;
 mod allocation;
+mod approx_eigenvectors_cli;
 mod atmosphere;
 mod bad_corpus;
 mod cli_ergonomics;
@@ -48,6 +49,7 @@ mod simulate_nonlinear;
 mod state_space_outputs;
 mod sweep;
 mod sweep_resume;
+mod table_cli;
 mod test_strength;
 mod textbook_keys;
 mod transfer;
