@@ -276,14 +276,15 @@ fn flight_path_slope(ss: &StateSpace) -> Result<f64, String> {
 }
 
 /// State `state` of ẋ = A x + B u, x_k from x(0) = 0 under a constant `u` on input
-/// `input`, every `dt`, for `steps` steps (the shared zero-order-hold discretization).
+/// `input`, every `dt`, for `steps` steps (the shared zero-order-hold discretization);
+/// the run stops early, after the value for which `done` is true.
 fn simulate(
     ss: &StateSpace,
-    input: usize,
-    u: f64,
+    (input, u): (usize, f64),
     dt: f64,
     steps: usize,
     state: usize,
+    mut done: impl FnMut(f64) -> bool,
 ) -> Vec<f64> {
     let b = DMatrix::from_fn(ss.n_states(), 1, |i, _| ss.b[(i, input)]);
     let zoh = ZeroOrderHold::new(&ss.a, &b, dt);
@@ -295,6 +296,9 @@ fn simulate(
         zoh.step(&x, &[u], &mut next);
         std::mem::swap(&mut x, &mut next);
         out.push(x[state]);
+        if done(x[state]) {
+            break;
+        }
     }
     out
 }
@@ -308,7 +312,7 @@ fn step_roll(ss: &StateSpace) -> Result<StepRoll, String> {
     let il = input_index(ss, SignalKind::RollControl).ok_or("no roll-control input (aileron)")?;
     let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
     let dt = 0.01;
-    let p = simulate(ss, il, sign, dt, 1000, ip);
+    let p = simulate(ss, (il, sign), dt, 1000, ip, |_| false);
     if p.iter().any(|v| !v.is_finite()) {
         return Err("the step-roll simulation diverged".into());
     }
@@ -352,8 +356,10 @@ fn roll_time(ss: &StateSpace, opts: &ExtractOptions) -> Result<RollTime, String>
     )?;
     let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
     let dt = 0.005;
-    let phi = simulate(ss, il, sign * delta_rad / kin, dt, 2000, iphi);
     let target = requirement.bank_deg.to_radians();
+    // The first crossing of the target bank is all that is read: stop there.
+    let u = sign * delta_rad / kin;
+    let phi = simulate(ss, (il, u), dt, 2000, iphi, |p| p * kphi * sign >= target);
     let mut time_s = None;
     for k in 1..phi.len() {
         let (a, b) = (phi[k - 1] * kphi * sign, phi[k] * kphi * sign);
