@@ -54,12 +54,8 @@ fn jacobian_f16_502_ft_s(b: Bencher) {
     let m = model("aircraft/f16.toml");
     let t = trim::trim(&m, &TrimSpec::level(502.0 * FOOT, 0.0)).expect("trims");
     b.bench(|| {
-        trim::linearize::jacobian_model(
-            black_box(&m),
-            black_box(&t.state),
-            black_box(&t.controls),
-        )
-        .expect("linearizes")
+        trim::linearize::jacobian_model(black_box(&m), black_box(&t.state), black_box(&t.controls))
+            .expect("linearizes")
     });
 }
 

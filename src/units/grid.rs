@@ -188,38 +188,10 @@ impl ValueList {
     /// elsewhere in the list or else the default unit; at most [`MAX_POINTS`] in all.
     pub fn to_si(&self, dimension: Dimension, system: UnitSystem) -> Result<Vec<f64>, ValuesError> {
         let unit = self.written_unit();
-        let si = |q: &Quantity| -> Result<f64, ValuesError> {
+        self.values_by(|q| {
             let q = unit.map_or(*q, |u| q.with_unit_of(&u));
             Ok(q.to_si(dimension, system)?)
-        };
-        let mut count = 0.0;
-        let mut ranges = Vec::with_capacity(self.items.len());
-        for item in &self.items {
-            let r = match item {
-                Item::One(q) => {
-                    let v = si(q)?;
-                    Range::new(v, v, 1.0)?
-                }
-                Item::Range(a, b, c) => {
-                    Range::new(si(a)?, si(b)?, si(c)?).map_err(|e| match e {
-                        ValuesError::TooMany { count, .. } => ValuesError::TooMany {
-                            text: self.text.clone(),
-                            count,
-                        },
-                        _ => ValuesError::Direction(self.text.clone()),
-                    })?
-                }
-            };
-            count += r.len() as f64;
-            ranges.push(r);
-        }
-        if count > MAX_POINTS as f64 {
-            return Err(ValuesError::TooMany {
-                text: self.text.clone(),
-                count,
-            });
-        }
-        Ok(ranges.iter().flat_map(|r| r.values()).collect())
+        })
     }
 
     /// The values in the unit labelled `unit` (a table's breakpoint unit: `deg`, `ft`,
@@ -236,20 +208,25 @@ impl ValueList {
     /// ```
     pub fn in_unit(&self, unit: &str) -> Result<Vec<f64>, ValuesError> {
         let written = self.written_unit();
-        let conv = |q: &Quantity, borrow: Option<Quantity>| -> Result<f64, ValuesError> {
-            Ok(borrow.map_or(*q, |u| q.with_unit_of(&u)).in_unit(unit)?)
-        };
+        self.values_by(|q| Ok(written.map_or(*q, |u| q.with_unit_of(&u)).in_unit(unit)?))
+    }
+
+    /// Every value of the list, each written quantity converted by `conv` (range ends and
+    /// steps before the range is expanded); at most [`MAX_POINTS`] in all.
+    fn values_by(
+        &self,
+        conv: impl Fn(&Quantity) -> Result<f64, ValuesError>,
+    ) -> Result<Vec<f64>, ValuesError> {
         let mut count = 0.0;
         let mut ranges = Vec::with_capacity(self.items.len());
         for item in &self.items {
             let r = match item {
                 Item::One(q) => {
-                    let v = conv(q, written)?;
+                    let v = conv(q)?;
                     Range::new(v, v, 1.0)?
                 }
                 Item::Range(a, b, c) => {
-                    let (a, b, c) = (conv(a, written)?, conv(b, written)?, conv(c, written)?);
-                    Range::new(a, b, c).map_err(|e| match e {
+                    Range::new(conv(a)?, conv(b)?, conv(c)?).map_err(|e| match e {
                         ValuesError::TooMany { count, .. } => ValuesError::TooMany {
                             text: self.text.clone(),
                             count,
