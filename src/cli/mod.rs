@@ -740,14 +740,27 @@ pub fn with_feedback(
     Ok(prepared)
 }
 
-/// The laws of `laws` (`--law`, then the inline `--feedback` and `--actuator` as one more
-/// law), in order, each with a label for messages (empty for the inline law).
+/// The laws of `laws` in the order they are closed, each with a label for messages (empty
+/// for the inline law): the `--actuator`s first, at the surfaces and so inside every loop,
+/// then the `--law`s (inner loops first), then the inline `--feedback`. Without `--law`, the
+/// actuators and the feedback are one inline law (the same closed loop). A law's actuator
+/// or interconnect on an input an earlier law feeds would act on that law's reference,
+/// outside its loops: refused.
 pub fn law_sequence(
     laws: &LawArgs,
     file: &std::path::Path,
 ) -> Result<Vec<(String, phugoid::control::Law)>, Failure> {
     use phugoid::control;
     let mut sequence: Vec<(String, control::Law)> = Vec::new();
+    let mut actuators = control::Law::default();
+    for text in &laws.actuator {
+        actuators
+            .actuators
+            .push(control::parse_actuator(text).map_err(Failure::of)?);
+    }
+    if !laws.law.is_empty() && !actuators.is_empty() {
+        sequence.push(("--actuator".to_string(), std::mem::take(&mut actuators)));
+    }
     for spec in &laws.law {
         for named in resolve_law(spec, file)? {
             let mut label = format!("law `{}`", named.name);
@@ -766,13 +779,26 @@ pub fn law_sequence(
             .feedback
             .extend(control::parse_feedback(text).map_err(Failure::of)?);
     }
-    for text in &laws.actuator {
-        inline
-            .actuators
-            .push(control::parse_actuator(text).map_err(Failure::of)?);
-    }
+    inline.actuators = actuators.actuators;
     if !inline.is_empty() {
         sequence.push((String::new(), inline));
+    }
+    for k in 1..sequence.len() {
+        let earlier: Vec<control::Law> = sequence[..k].iter().map(|(_, l)| l.clone()).collect();
+        let (label, law) = &sequence[k];
+        if let Some((what, input)) = law.outside_of(&earlier) {
+            let label = if label.is_empty() {
+                "--feedback"
+            } else {
+                label
+            };
+            return Err(Failure::input(format!(
+                "{label} puts an {what} on `{input}`, which an earlier law already feeds: closed \
+                 after that law it would act on its reference, outside its loops; give the \
+                 {what} in the same law as the loops it belongs to (an --actuator is always \
+                 closed first, at the surface)"
+            )));
+        }
     }
     Ok(sequence)
 }

@@ -106,6 +106,24 @@ impl Law {
             .chain(self.actuators.iter().map(|a| &a.input))
             .chain(self.interconnects.iter().flat_map(|i| [&i.input, &i.from]))
     }
+
+    /// The first element of this law that would act outside the loops of the laws closed
+    /// before it (`earlier`, inner loops first): an actuator on an input they feed, or an
+    /// interconnect geared from one. Closed after them, it would filter or gear their
+    /// reference r, not the surface command inside their loops. Returns the kind
+    /// (`"actuator"` or `"interconnect"`) and the input.
+    pub fn outside_of<'a>(&'a self, earlier: &[Law]) -> Option<(&'static str, &'a str)> {
+        let fed = |name: &str| earlier.iter().any(|l| l.inputs().any(|i| i == name));
+        let actuator = self
+            .actuators
+            .iter()
+            .map(|a| ("actuator", a.input.as_str()));
+        let interconnect = self
+            .interconnects
+            .iter()
+            .map(|i| ("interconnect", i.from.as_str()));
+        actuator.chain(interconnect).find(|(_, input)| fed(input))
+    }
 }
 
 /// Why a law could not be closed around a model.

@@ -210,29 +210,16 @@ impl NonlinearLaw {
         let mut paths = Vec::new();
         let mut g = vec![0.0; m * m];
         let mut n_filter = 0;
-        // Inputs the laws before this one feed (feedback, interconnect or actuator): a
-        // later law's actuator or interconnect there would act outside their loops, which
-        // one merged law cannot represent.
-        let mut fed = vec![false; m];
         for (k, law) in laws.iter().enumerate() {
-            let outer = |i: usize, what: &str| {
-                if fed[i] {
-                    Err(invalid(format!(
-                        "law {} puts an {what} on `{}`, which an earlier law already feeds: the \
-                         nonlinear simulation closes the laws as one, so give the {what} in \
-                         the same law as the loops it belongs to",
-                        k + 1,
-                        controls[i]
-                    )))
-                } else {
-                    Ok(())
-                }
-            };
-            for a in &law.actuators {
-                outer(index(&a.input)?, "actuator")?;
-            }
-            for ic in &law.interconnects {
-                outer(index(&ic.from)?, "interconnect")?;
+            // A later law's actuator or interconnect on an input an earlier law feeds would
+            // act outside their loops, which one merged law cannot represent.
+            if let Some((what, input)) = law.outside_of(&laws[..k]) {
+                return Err(invalid(format!(
+                    "law {} puts an {what} on `{input}`, which an earlier law already feeds: the \
+                     nonlinear simulation closes the laws as one, so give the {what} in the \
+                     same law as the loops it belongs to",
+                    k + 1
+                )));
             }
             for a in &law.actuators {
                 let i = index(&a.input)?;
@@ -298,15 +285,6 @@ impl NonlinearLaw {
                     )));
                 }
                 g[i * m + j] += ic.gain;
-            }
-            for name in law
-                .feedback
-                .iter()
-                .map(|f| &f.input)
-                .chain(law.actuators.iter().map(|a| &a.input))
-                .chain(law.interconnects.iter().flat_map(|i| [&i.input, &i.from]))
-            {
-                fed[index(name)?] = true;
             }
         }
         if paths.len() > MAX_PATHS {

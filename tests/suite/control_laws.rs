@@ -455,3 +455,93 @@ fn closed_loop_step_with_actuator_limits_reports_each_saturation() {
     assert!((t_stop - 0.1).abs() < 2e-3, "{t_stop}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `--actuator` sits at the surface, inside every loop: `--law pitch_damper --actuator
+/// elevator=0.05s` is the inline damper with the same actuator, whose roots numpy gives for
+/// [A B_δe; 0.222/τ·C_q −1/τ] built from the printed linearization (`linearize --format
+/// json`; tests/crosscheck could rebuild it in five lines). It used to be closed after the
+/// damper, filtering the pilot's reference only: the short period stayed the damper's and the
+/// actuator root sat alone at −20.
+#[test]
+fn an_actuator_flag_is_inside_the_laws_it_is_given_with() {
+    let with_law = run(&[
+        "modes",
+        "aircraft/a4-skyhawk.toml",
+        "--law",
+        "pitch_damper",
+        "--actuator",
+        "elevator=0.05s",
+        "--format",
+        "csv",
+    ]);
+    let inline = run(&[
+        "modes",
+        "aircraft/a4-skyhawk.toml",
+        "--feedback",
+        "elevator=0.222*q",
+        "--actuator",
+        "elevator=0.05s",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(with_law.0, 0, "{}", with_law.2);
+    // The same closed loop, built in two steps: equal to the last bits or nearly.
+    let cells = |text: &str| -> Vec<String> {
+        text.lines()
+            .flat_map(|l| l.split(',').map(str::to_string).collect::<Vec<_>>())
+            .collect()
+    };
+    let (a, b) = (cells(&with_law.1), cells(&inline.1));
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        match (x.parse::<f64>(), y.parse::<f64>()) {
+            (Ok(x), Ok(y)) => assert!((x - y).abs() <= 1e-12 * (1.0 + y.abs()), "{x} {y}"),
+            _ => assert_eq!(x, y),
+        }
+    }
+    assert!(
+        with_law.2.contains("note: --actuator: ") && with_law.2.contains("elevator actuator"),
+        "{}",
+        with_law.2
+    );
+    let root = |name: &str| -> (f64, f64) {
+        let row = with_law.1.lines().find(|l| l.contains(name)).unwrap();
+        let cells: Vec<&str> = row.split(',').collect();
+        (cells[3].parse().unwrap(), cells[4].parse().unwrap())
+    };
+    let (s, _) = root("elevator_actuator");
+    assert!((s + 16.301607595868614).abs() < 1e-9, "{s}");
+    let (s, w) = root("short period");
+    assert!((s + 3.018988726592143).abs() < 1e-9, "{s}");
+    assert!((w - 2.623011832288212).abs() < 1e-9, "{w}");
+
+    // A later law's own actuator on an input an earlier law feeds would act on the earlier
+    // law's reference: refused, in the linear commands as in `simulate`.
+    let dir = std::env::temp_dir().join(format!("phugoid-outer-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("outer.toml");
+    std::fs::write(
+        &file,
+        "[control_law.outer]\nfeedback = [\"elevator = 0.01*theta\"]\n\
+         [control_law.outer.actuator.elevator]\ntime_constant = 0.05\n",
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    for command in ["modes", "transfer"] {
+        let (code, out, err) = run(&[
+            command,
+            "aircraft/a4-skyhawk.toml",
+            "--law",
+            "pitch_damper",
+            "--law",
+            f,
+        ]);
+        assert_eq!(code, 2, "{err}");
+        assert!(out.is_empty());
+        assert!(
+            err.contains("law `outer`") && err.contains("puts an actuator on `elevator`"),
+            "{err}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

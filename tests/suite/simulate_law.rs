@@ -508,6 +508,43 @@ fn cli_flies_the_damper_and_reports_saturation() {
     assert!(names.contains(&"elevator_cmd_deg"), "{names:?}");
 }
 
+/// `--law pitch_damper --actuator …` flies the same airplane as the inline damper with that
+/// actuator (the actuator is closed first, at the surface); it used to be refused as an
+/// actuator outside the damper's loop.
+#[test]
+fn cli_flies_a_named_law_through_an_actuator_flag() {
+    let fly = |law: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "aircraft/a4-skyhawk.toml",
+            "--input",
+            "elevator=doublet(2deg, at=0.5s, width=0.5s)",
+            "--actuator",
+            "elevator=0.05s,rate=20deg/s",
+            "--duration",
+            "2s",
+            "--dt",
+            "0.1s",
+            "--no-ground",
+            "--format",
+            "csv",
+        ];
+        args.extend_from_slice(law);
+        run(&args)
+    };
+    let named = fly(&["--law", "pitch_damper"]);
+    let inline = fly(&["--feedback", "elevator = 0.222*q"]);
+    assert_eq!(named.0, 0, "{}", named.2);
+    assert_eq!(named.1.lines().count(), 22);
+    // The same closed loop: the time histories agree to rounding.
+    for (a, b) in named.1.lines().zip(inline.1.lines()).skip(1) {
+        for (x, y) in a.split(',').zip(b.split(',')) {
+            let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+            assert!((x - y).abs() <= 1e-9 * (1.0 + y.abs()), "{a}\n{b}");
+        }
+    }
+}
+
 #[test]
 fn cli_refuses_a_law_with_an_unknown_output_or_input() {
     for (law, name) in [
@@ -558,18 +595,27 @@ fn cli_refuses_a_law_with_an_unknown_output_or_input() {
     ]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("outside its actuator's stops"), "{err}");
-    // An actuator outside an earlier law's loop (the file's damper, then an actuator).
+    // An actuator outside an earlier law's loop (the file's damper, then a law with its own
+    // actuator on the elevator; an --actuator flag is closed first, at the surface).
+    let file = std::env::temp_dir().join(format!("phugoid-outer-sim-{}.toml", std::process::id()));
+    std::fs::write(
+        &file,
+        "[control_law.outer]\nfeedback = [\"elevator = 0.01*theta\"]\n\
+         [control_law.outer.actuator.elevator]\ntime_constant = 0.05\n",
+    )
+    .unwrap();
     let (code, _, err) = run(&[
         "simulate",
         "aircraft/a4-skyhawk.toml",
         "--law",
         "pitch_damper",
-        "--actuator",
-        "elevator=0.05s",
+        "--law",
+        file.to_str().unwrap(),
     ]);
+    std::fs::remove_file(&file).unwrap();
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("law 2 puts an actuator on `elevator`"),
+        err.contains("law `outer`") && err.contains("puts an actuator on `elevator`"),
         "{err}"
     );
     // A rigid-body vehicle has no law to close.
