@@ -64,6 +64,12 @@ pub struct TransferArgs {
     /// Gain and phase margins of each loop L = k g (negative feedback).
     #[arg(long)]
     margins: bool,
+    /// Pitch-attitude bandwidth and phase delay of each response (MIL-STD-1797A 4.2.1.2,
+    /// the alternative short-term pitch criterion): omega_180, the phase (-135 deg) and gain
+    /// (6 dB above the gain at omega_180) bandwidths, and tau_p, found from the transfer
+    /// function above 3x the phugoid frequency (or above --freq-min).
+    #[arg(long)]
+    bandwidth: bool,
     /// Loop gain k for --margins (e.g. -1 for a negative transfer function).
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true, value_parser = finite)]
     loop_gain: f64,
@@ -110,6 +116,8 @@ struct ModelJson {
     bode: Vec<freq::FrequencyResponse>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     margins: Vec<freq::Margins>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    bandwidth: Vec<transfer::bandwidth::Bandwidth>,
     #[serde(skip_serializing_if = "Option::is_none")]
     response: Option<phugoid::state_space::TimeResponse>,
     /// Actuator limits reached by the closed-loop response.
@@ -265,7 +273,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         ));
     }
 
-    let mut tables: Vec<Vec<DataTable>> = vec![Vec::new(); 6];
+    let mut tables: Vec<Vec<DataTable>> = vec![Vec::new(); 7];
     let mut json = Vec::new();
     for (ss, inputs, outputs) in &chosen {
         let set = transfer::transfer_functions(ss, inputs, outputs, &opts).map_err(Failure::of)?;
@@ -367,6 +375,40 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
                 &margins,
             ));
         }
+        let mut bandwidth = Vec::new();
+        if args.bandwidth {
+            let from = match &args.freq_min {
+                Some(_) => lo,
+                None => bandwidth_start(&set).unwrap_or(lo),
+            };
+            let top = hi.max(100.0 * from);
+            use phugoid::state_space::SignalKind::{Bank, FlightPathAngle, Heading, PitchAttitude};
+            let attitudes: Vec<_> = fns
+                .iter()
+                .filter(|f| {
+                    matches!(
+                        f.output.kind,
+                        PitchAttitude | FlightPathAngle | Bank | Heading
+                    )
+                })
+                .collect();
+            if attitudes.is_empty() {
+                return Err(Failure::input(format!(
+                    "--bandwidth is a criterion on attitude responses: choose an output among \
+                     theta, gamma, phi or psi of the {} model",
+                    ss.name
+                )));
+            }
+            for f in attitudes {
+                bandwidth
+                    .push(transfer::bandwidth::bandwidth(f, from, top).map_err(Failure::input)?);
+            }
+            tables[5].push(phugoid::report::transfer::bandwidth_table(
+                &ss.name,
+                &ss.time_unit,
+                &bandwidth,
+            ));
+        }
         let mut saturation_events = Vec::new();
         let response = match &args.response {
             None => None,
@@ -466,7 +508,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
                 for w in &r.warnings {
                     eprintln!("warning: {w}");
                 }
-                tables[5].push(phugoid::report::time_response_table(&r, "Time response"));
+                tables[6].push(phugoid::report::time_response_table(&r, "Time response"));
                 Some(r)
             }
         };
@@ -476,6 +518,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
             steady_states,
             bode,
             margins,
+            bandwidth,
             response,
             saturation_events,
         });
@@ -502,7 +545,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         Format::Csv => {
             let detail = single_detail(
                 &tables,
-                "--resolvent, --steady-state, --bode, --margins, --response",
+                "--resolvent, --steady-state, --bode, --margins, --response, --bandwidth",
             )?;
             let flat = match detail {
                 None => phugoid::report::transfer::transfer_csv(
@@ -523,4 +566,17 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         })
         .map_err(Failure::analysis),
     }
+}
+
+/// Where the bandwidth search starts by default: three times the phugoid's natural
+/// frequency, above which a pitch-attitude response is its short-term part (None without
+/// an identified phugoid).
+fn bandwidth_start(set: &TransferSet) -> Option<f64> {
+    let phugoid = set.modes.iter().find(|m| m.name == "phugoid")?;
+    let wn = phugoid
+        .roots
+        .iter()
+        .map(|&i| set.poles[i].complex().norm())
+        .fold(0.0_f64, f64::max);
+    (wn > 0.0).then_some(3.0 * wn)
 }

@@ -386,6 +386,64 @@ pub fn margins_table(model: &str, time_unit: &str, margins: &[freq::Margins]) ->
     t
 }
 
+/// The pitch-attitude bandwidth criterion of each response (MIL-STD-1797A 4.2.1.2, the
+/// alternative criterion; [`bandwidth`]): one row per input/output pair.
+pub fn bandwidth_table(model: &str, time_unit: &str, rows: &[bandwidth::Bandwidth]) -> DataTable {
+    let u = time_suffix(time_unit);
+    let names = [
+        format!("from_rad_{u}"),
+        format!("omega_180_rad_{u}"),
+        format!("omega_bw_phase_rad_{u}"),
+        format!("omega_bw_gain_rad_{u}"),
+        format!("omega_bw_rad_{u}"),
+        format!("tau_p_{u}"),
+    ];
+    let mut t = DataTable::new(
+        format!(
+            "Bandwidth and phase delay of the {model} model (MIL-STD-1797A 4.2.1.2: phase -135 \
+             deg, gain 6 dB above the gain at -180 deg; tau_p from the phase at 2 omega_180)"
+        ),
+        &[
+            "model",
+            "input",
+            "output",
+            &names[0],
+            "sign",
+            &names[1],
+            "gain_180_db",
+            &names[2],
+            &names[3],
+            &names[4],
+            "limited_by",
+            "phase_2w180_deg",
+            &names[5],
+        ],
+    );
+    let opt = |x: Option<f64>| x.map_or(Value::Empty, Value::Number);
+    for b in rows {
+        t.rows.push(vec![
+            model.into(),
+            b.input.name.as_str().into(),
+            b.output.name.as_str().into(),
+            b.from.into(),
+            b.sign.into(),
+            opt(b.omega_180),
+            opt(b.gain_180_db),
+            opt(b.omega_bw_phase),
+            opt(b.omega_bw_gain),
+            opt(b.omega_bw),
+            match (b.gain_limited, b.omega_bw_phase) {
+                (Some(true), _) => "gain".into(),
+                (Some(false), _) | (None, Some(_)) => "phase".into(),
+                (None, None) => Value::Empty,
+            },
+            opt(b.phase_2w180_deg),
+            opt(b.phase_delay),
+        ]);
+    }
+    t
+}
+
 /// The resolvent in long CSV form: `model,row,column,power,value`, one row per coefficient of
 /// each c_ij(s), then d(s) with `row` = `d` and an empty `column`.
 pub fn resolvent_csv(ss: &StateSpace, r: &faddeev::Resolvent) -> DataTable {

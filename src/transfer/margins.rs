@@ -152,7 +152,7 @@ pub fn margins(f: &TransferFunction, k: f64, min: f64, max: f64) -> Result<Margi
 }
 
 /// Bisection in log ω of a sign change of `g` on [a, b], to a relative width of 1e-13.
-fn bisect(g: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+pub(super) fn bisect(g: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     let ga = g(a);
     for _ in 0..200 {
         let m = (a * b).sqrt();
@@ -171,7 +171,7 @@ fn bisect(g: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 /// The crossing of `g` nearest the candidate `w`: the narrowest bracket [w(1 − δ), w(1 + δ)]
 /// with a sign change (δ from 1e-12 to 1e-3, so a neighbouring crossing is not taken),
 /// bisected; or `w` itself when `g` only touches zero there (|g(w)| ≤ `touch`).
-fn refine(g: &dyn Fn(f64) -> f64, w: f64, touch: f64) -> Option<f64> {
+pub(super) fn refine(g: &dyn Fn(f64) -> f64, w: f64, touch: f64) -> Option<f64> {
     if !(w.is_finite() && w > 0.0) {
         return None;
     }
@@ -187,7 +187,7 @@ fn refine(g: &dyn Fn(f64) -> f64, w: f64, touch: f64) -> Option<f64> {
 
 /// Geometric mean of the non-zero root magnitudes (1 without any): the frequency scale
 /// that keeps the polynomials' coefficients near 1.
-fn frequency_scale(f: &TransferFunction) -> f64 {
+pub(super) fn frequency_scale(f: &TransferFunction) -> f64 {
     let logs: Vec<f64> = f
         .zeros
         .iter()
@@ -205,7 +205,7 @@ fn frequency_scale(f: &TransferFunction) -> f64 {
 
 /// Whether every complex root has its conjugate (Im > 0 and Im < 0 counts agree), as the
 /// factor-by-factor polynomials need.
-fn paired(roots: &[Root]) -> bool {
+pub(super) fn paired(roots: &[Root]) -> bool {
     let up = roots.iter().filter(|r| r.im > 0.0).count();
     let down = roots.iter().filter(|r| r.im < 0.0).count();
     up == down
@@ -227,7 +227,7 @@ fn squared_magnitude(roots: &[Root], scale: f64) -> Vec<f64> {
 
 /// The positive real roots x of a polynomial, within a relative imaginary part of 1e-6
 /// (a double root, where |L| or ∠L only touches its value, splits by about √ε).
-fn positive_real_roots(p: &[f64]) -> Vec<f64> {
+pub(super) fn positive_real_roots(p: &[f64]) -> Vec<f64> {
     if p.iter().any(|c| !c.is_finite()) || p.iter().all(|c| *c == 0.0) {
         return Vec::new();
     }
@@ -240,7 +240,7 @@ fn positive_real_roots(p: &[f64]) -> Vec<f64> {
 }
 
 /// Candidate gain-crossover frequencies: ω with k²K² Π|jω − z|² = Π|jω − p|².
-fn gain_candidates(f: &TransferFunction, k: f64) -> Vec<f64> {
+pub(super) fn gain_candidates(f: &TransferFunction, k: f64) -> Vec<f64> {
     if !paired(&f.zeros) || !paired(&f.poles) {
         return Vec::new();
     }
@@ -269,7 +269,7 @@ fn gain_candidates(f: &TransferFunction, k: f64) -> Vec<f64> {
 
 /// Candidate phase-crossover frequencies: ω > 0 with Im n(jω) d(−jω) = 0. With
 /// m(s) = Π(s − z) Π(s + p) (∝ n(s) d(−s)) = Σ cᵢ sⁱ, Im m(jω) = ω Σₖ (−1)ᵏ c₂ₖ₊₁ ω²ᵏ.
-fn phase_candidates(f: &TransferFunction) -> Vec<f64> {
+pub(super) fn phase_candidates(f: &TransferFunction) -> Vec<f64> {
     let scale = frequency_scale(f);
     let roots: Vec<Complex<f64>> = f
         .zeros

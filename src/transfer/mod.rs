@@ -19,6 +19,7 @@
 //!
 //! Analyses return data and warnings; nothing here prints.
 
+pub mod bandwidth;
 pub mod faddeev;
 pub mod freq;
 pub mod margins;

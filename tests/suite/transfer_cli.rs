@@ -397,3 +397,84 @@ fn usage_and_input_errors_exit_2() {
     assert_eq!(code, 0);
     assert!(out.contains("unstable"), "{out}");
 }
+
+/// MIL-STD-1797A pitch-attitude bandwidth (`transfer --bandwidth`) of θ/δe of the A-4, bare
+/// and with the pitch damper δe = 0.222 q through a 0.05 s actuator, against
+/// tests/crosscheck/bandwidth.py (python-control's frequency response on a 20,000-per-decade
+/// grid, unwrapped, crossings by brentq: agreement ~3e-9 relative, the script's
+/// interpolation). The bare airframe's phase never reaches −180° (relative degree 2): no
+/// ω₁₈₀, no τ_p, ω_BW = ω_BW,phase.
+#[test]
+fn pitch_attitude_bandwidth_values() {
+    let row = |extra: &[&str]| -> std::collections::HashMap<String, String> {
+        let mut args = vec![
+            "transfer",
+            "aircraft/a4-skyhawk.toml",
+            "--input",
+            "elevator",
+            "--output",
+            "theta",
+            "--bandwidth",
+            "--format",
+            "csv",
+        ];
+        args.extend_from_slice(extra);
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 0, "{err}");
+        let mut lines = out.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let cells: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert!(lines.next().is_none());
+        head.iter()
+            .zip(cells)
+            .map(|(h, c)| (h.to_string(), c.to_string()))
+            .collect()
+    };
+    let close = |r: &std::collections::HashMap<String, String>, key: &str, want: f64| {
+        let got: f64 = r[key]
+            .parse()
+            .unwrap_or_else(|_| panic!("{key}: {:?}", r[key]));
+        assert!(
+            (got - want).abs() <= 1e-8 * want.abs(),
+            "{key}: {got} against {want}"
+        );
+    };
+    let bare = row(&[]);
+    close(&bare, "from_rad_s", 0.288734971904504);
+    assert_eq!(bare["sign"], "-1");
+    assert_eq!(bare["omega_180_rad_s"], "");
+    assert_eq!(bare["tau_p_s"], "");
+    close(&bare, "omega_bw_phase_rad_s", 4.154079878170539);
+    close(&bare, "omega_bw_rad_s", 4.154079878170539);
+    assert_eq!(bare["limited_by"], "phase");
+
+    let damped = row(&[
+        "--feedback",
+        "elevator=0.222*q",
+        "--actuator",
+        "elevator=0.05s",
+    ]);
+    close(&damped, "from_rad_s", 0.26180610611793487);
+    close(&damped, "omega_180_rad_s", 9.920471388661847);
+    close(&damped, "gain_180_db", -17.569268929115637);
+    close(&damped, "omega_bw_phase_rad_s", 5.136289095700714);
+    close(&damped, "omega_bw_gain_rad_s", 7.100486934294888);
+    close(&damped, "omega_bw_rad_s", 5.136289095700714);
+    assert_eq!(damped["limited_by"], "phase");
+    close(&damped, "phase_2w180_deg", -215.33987744748637);
+    close(&damped, "tau_p_s", 0.031087092263320626);
+
+    // Only attitude responses have a bandwidth in this sense.
+    let (code, out, err) = run(&[
+        "transfer",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "elevator",
+        "--output",
+        "q",
+        "--bandwidth",
+    ]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(err.contains("attitude responses"), "{err}");
+}
