@@ -130,7 +130,26 @@ pub struct SimulateArgs {
     /// Output format: csv (one row per output time), json, or table (a summary).
     #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
     pub format: Format,
+    /// Write an SVG figure: one panel per signal of --signals against time (default: the
+    /// altitude, airspeed, alpha, beta, pitch and bank angles, pitch and roll rates, and each
+    /// control given an --input); at most 16. A run that stops early is drawn as far as it
+    /// went.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<std::path::PathBuf>,
 }
+
+/// The signals `--plot` draws without `--signals`: those of these names (or prefixes, for
+/// names that carry the unit system's length unit) that the run has.
+const PLOT_DEFAULT: [&str; 8] = [
+    "altitudeMsl_",
+    "trueAirspeed_",
+    "alpha_deg",
+    "beta_deg",
+    "eulerAngle_deg_Pitch",
+    "eulerAngle_deg_Roll",
+    "bodyAngularRateWrtEi_deg_s_Pitch",
+    "bodyAngularRateWrtEi_deg_s_Roll",
+];
 
 /// One value in the quantity grammar, in SI (bare lengths and speeds in `units`).
 fn value(text: &str, what: &str, dim: Dimension, units: UnitSystem) -> Result<f64, Failure> {
@@ -505,6 +524,50 @@ fn render(
     })?;
     for w in &response.warnings {
         eprintln!("warning: {}", w.message);
+    }
+    if let Some(path) = &args.plot {
+        let plotted: Vec<&simulate::Channel> = if args.signals.is_empty() {
+            // The default signals, then each control given an --input.
+            let controls = args
+                .input
+                .iter()
+                .filter_map(|i| i.split_once('='))
+                .map(|(n, _)| {
+                    let n = n.trim();
+                    (n, format!("{n}_"))
+                });
+            let mut names: Vec<&str> = PLOT_DEFAULT
+                .iter()
+                .filter_map(|p| outputs.iter().copied().find(|o| o.starts_with(p)))
+                .collect();
+            for (n, prefix) in controls {
+                if let Some(o) = outputs
+                    .iter()
+                    .copied()
+                    .find(|o| *o == n || o.starts_with(&prefix))
+                {
+                    names.push(o);
+                }
+            }
+            names.dedup();
+            names
+                .iter()
+                .filter_map(|name| response.channel(name))
+                .collect()
+        } else {
+            channels.clone()
+        };
+        if plotted.len() > phugoid::plot::simulate::MAX_PANELS {
+            return Err(Failure::input(format!(
+                "--plot draws at most {} signals ({} chosen): choose them with --signals",
+                phugoid::plot::simulate::MAX_PANELS,
+                plotted.len()
+            )));
+        }
+        let title = format!("{name}: {} Earth", options.earth.name());
+        let svg = phugoid::plot::simulate::simulation_figure(&title, &response.time_s, &plotted)
+            .map_err(Failure::of)?;
+        super::output::write_file(path, svg.as_bytes(), true)?;
     }
     let out = match args.format {
         Format::Csv => {

@@ -15,6 +15,7 @@ pub mod modes;
 pub mod orbital;
 pub mod quality;
 pub mod root_locus;
+pub mod simulate;
 pub mod transfer;
 
 pub use equivalent::{Overlay, equivalent_figure};

@@ -378,6 +378,34 @@ where
     let (lo, hi) = series
         .iter()
         .fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    trace_panel_in(
+        panel,
+        title,
+        series,
+        (label, label),
+        (t0, t1),
+        (lo, hi),
+        time_unit,
+        col,
+    )
+}
+
+/// [`trace_panel`] with the time range `t` and a value range `y` (padded by 8 %) given, and
+/// the value axis labelled `axis` and the trace `legend`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn trace_panel_in<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    title: Option<String>,
+    series: &[(f64, f64)],
+    (axis, legend): (&str, &str),
+    (t0, t1): (f64, f64),
+    (lo, hi): (f64, f64),
+    time_unit: &str,
+    col: RGBColor,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
     let (lo, hi) = padded(lo, hi, 0.08);
     let mut builder = ChartBuilder::on(panel);
     builder
@@ -393,7 +421,7 @@ where
     chart
         .configure_mesh()
         .x_desc(format!("time t ({time_unit})"))
-        .y_desc(label)
+        .y_desc(axis)
         .axis_desc_style((FONT, LABEL_SIZE))
         .label_style((FONT, TICK_SIZE))
         .x_label_formatter(&|v| tick(*v))
@@ -406,7 +434,7 @@ where
     chart
         .draw_series(LineSeries::new(series.iter().copied(), col.stroke_width(2)))
         .rendered()?
-        .label(label)
+        .label(legend)
         .legend(move |(x, y)| PathElement::new(vec![(x - 8, y), (x + 8, y)], col.stroke_width(2)));
     draw_legend(&mut chart, SeriesLabelPosition::UpperRight)
 }

@@ -628,3 +628,73 @@ fn cli_refuses_a_law_with_an_unknown_output_or_input() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--feedback"), "{err}");
 }
+
+/// `simulate --plot`: one panel per signal (the defaults and the control given an --input,
+/// or --signals), written atomically; too many panels or the input file as the figure are
+/// refused (exit 2) and nothing is written.
+#[test]
+fn cli_plots_the_run() {
+    let dir = std::env::temp_dir().join(format!("phugoid-simplot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("run.svg");
+    let base = [
+        "simulate",
+        "aircraft/a4-skyhawk.toml",
+        "--input",
+        "elevator=doublet(2deg, at=0.5s, width=0.5s)",
+        "--duration",
+        "2s",
+        "--no-ground",
+        "--plot",
+    ];
+    let mut args = base.to_vec();
+    args.push(svg.to_str().unwrap());
+    let (code, _, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for name in [
+        "altitudeMsl_ft",
+        "alpha_deg",
+        "eulerAngle_deg_Pitch",
+        "bodyAngularRateWrtEi_deg_s_Pitch",
+        "elevator_deg",
+    ] {
+        assert!(text.contains(name), "{name} missing");
+    }
+    // --signals chooses the panels.
+    let mut chosen = args.clone();
+    chosen.extend(["--signals", "alpha_deg,nz"]);
+    let (code, _, err) = run(&chosen);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    // SVG text elements hold their text on a line of its own.
+    assert!(text.lines().any(|l| l.trim() == "nz"), "nz missing");
+    assert!(text.contains("alpha_deg"));
+    assert!(!text.contains("altitudeMsl_ft"));
+    // Too many panels, and the aircraft file as the figure.
+    let header = run(&[
+        "simulate",
+        "aircraft/a4-skyhawk.toml",
+        "--duration",
+        "0.1s",
+        "--format",
+        "csv",
+    ])
+    .1;
+    let all = header.lines().next().unwrap().replace("time_s,", "");
+    let mut many = args.clone();
+    many.extend(["--signals", &all]);
+    let (code, _, err) = run(&many);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("at most 16"), "{err}");
+    let mut over = base.to_vec();
+    over.push("aircraft/a4-skyhawk.toml");
+    let before = std::fs::read(crate::common::repo_path("aircraft/a4-skyhawk.toml")).unwrap();
+    let (code, _, _) = run(&over);
+    assert_eq!(code, 2);
+    assert_eq!(
+        std::fs::read(crate::common::repo_path("aircraft/a4-skyhawk.toml")).unwrap(),
+        before
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
