@@ -150,7 +150,9 @@ enum Command {
         phugoid transfer aircraft/m2-f2.toml --combine ari=aileron-0.423*rudder --input ari --output p\n      \
             eq. 12.40: roll rate per aileron-rudder interconnect (§12.2.4)\n  \
         phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --response step --amplitude -1deg --duration 60 --format csv\n      \
-            step response by exact zero-order-hold discretization")]
+            step response by exact zero-order-hold discretization\n  \
+        phugoid transfer aircraft/a4-skyhawk.toml --input elevator --output theta --bandwidth --feedback elevator=0.222*q --actuator elevator=0.05s\n      \
+            MIL-STD-1797A pitch-attitude bandwidth and phase delay of the damped A-4")]
     Transfer(TransferArgs),
     /// Root locus of one loop u = k y + r: branches, breakaways, jw crossings, gains read off (Durham §12.2).
     #[command(
@@ -203,8 +205,8 @@ enum Command {
     #[command(after_help = "Examples:\n  \
         phugoid simulate aircraft/a4-skyhawk.toml --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 60s --dt 1s --no-ground\n      \
             the A-4 from its reference trim: a 1 deg elevator doublet and the phugoid after it\n  \
-        phugoid simulate aircraft/a4-skyhawk.toml --law pitch_damper --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 10s --no-ground\n      \
-            the same doublet with the file's pitch damper closed around the nonlinear model\n  \
+        phugoid simulate aircraft/a4-skyhawk.toml --law pitch_damper --actuator elevator=0.05s --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 10s --no-ground\n      \
+            the same doublet with the file's pitch damper, through a 0.05 s actuator, closed around the nonlinear model\n  \
         phugoid simulate aircraft/a4-skyhawk.toml --feedback \"elevator = 0.222*q\" --actuator \"elevator=0.05s,rate=20deg/s\" --input \"elevator=doublet(5deg, at=1s, width=0.5s)\" --duration 4s --no-ground\n      \
             the damper through a rate-limited actuator: each entry into and exit from the limit is a warning\n  \
         phugoid simulate aircraft/f16.toml --trim \"--speed 502ft/s --altitude 10000ft\" --integrator rk4 --step 0.008333s --input \"elevator=3211(0.5deg, at=1s, width=0.3s)\" --format csv\n      \
