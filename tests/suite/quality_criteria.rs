@@ -401,3 +401,125 @@ fn the_8785c_frequency_row_reports_cap_and_refuses_a_non_positive_n_alpha() {
         );
     }
 }
+
+#[test]
+fn flight_phase_codes_and_categories_are_the_standards() {
+    // 8785C 1.4: each Flight Phase's code and its Category (A: nonterminal, rapid
+    // maneuvering; B: nonterminal, gradual; C: terminal). The code is what the report
+    // prints ("Flight Phase GA") and what --phase reads.
+    use FlightPhase::*;
+    use phugoid::choice::Choice;
+    let table = [
+        (Co, "CO", Category::A),
+        (Ga, "GA", Category::A),
+        (Wd, "WD", Category::A),
+        (Ar, "AR", Category::A),
+        (Rc, "RC", Category::A),
+        (Rr, "RR", Category::A),
+        (Tf, "TF", Category::A),
+        (As, "AS", Category::A),
+        (Ff, "FF", Category::A),
+        (Cl, "CL", Category::B),
+        (Cr, "CR", Category::B),
+        (Lo, "LO", Category::B),
+        (Rt, "RT", Category::B),
+        (D, "D", Category::B),
+        (Ed, "ED", Category::B),
+        (De, "DE", Category::B),
+        (Ad, "AD", Category::B),
+        (To, "TO", Category::C),
+        (Ct, "CT", Category::C),
+        (Pa, "PA", Category::C),
+        (Wo, "WO", Category::C),
+        (L, "L", Category::C),
+    ];
+    assert_eq!(FlightPhase::ALL.len(), table.len());
+    for (phase, code, category) in table {
+        assert_eq!(phase.code(), code);
+        assert_eq!(FlightPhase::from_name(code), Some(phase));
+        assert_eq!(phase.category(), category, "{code}");
+    }
+}
+
+#[test]
+fn margins_of_upper_limits_and_bands_by_hand() {
+    // The margin is the signed distance to the nearest edge of the achieved Level's region.
+    // τ_R = 0.8 s against Table VII's ≤ 1.0 s (Category A, Class IV, Level 1): 0.2 s.
+    // τ_e = 0.15 s against Table XV's Level 2 ≤ 0.20 s: 0.05 s; τ_e = 0.30 s is worse than
+    // Level 3 (≤ 0.25 s) by 0.05 s: −0.05. ζ_sp = 1.2 in Table IV's 0.35–1.30: the upper
+    // edge is nearer, 0.10; ζ_sp = 0.5: 0.15 from the lower edge.
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    let near = |a: Option<f64>, b: f64| (a.unwrap() - b).abs() < 1e-12;
+    d.roll_root = Ok(Some(-1.25));
+    let r = row_of(&d, &m, "tau_R");
+    assert_eq!(r.level, Some(Level::One));
+    assert!(near(r.margin, 0.2), "{:?}", r.margin);
+    for (t, level, margin) in [
+        (0.15, Level::Two, 0.05),
+        (0.30, Level::WorseThanThree, -0.05),
+    ] {
+        d.time_delay_s = Some(t);
+        let r = row_of(&d, &m, "tau_e");
+        assert_eq!(r.level, Some(level), "{t}");
+        assert!(near(r.margin, margin), "{t}: {:?}", r.margin);
+    }
+    d.n_alpha = Ok(20.0);
+    for (zeta, margin) in [(1.2, 0.10), (0.5, 0.15)] {
+        d.short_period = Ok(ModeData::Oscillatory { wn: 3.0, zeta });
+        let r = row_of(&d, &m, "zeta_sp");
+        assert_eq!(r.level, Some(Level::One), "{zeta}");
+        assert!(near(r.margin, margin), "{zeta}: {:?}", r.margin);
+    }
+}
+
+#[test]
+fn a_neutral_roll_root_has_no_time_constant() {
+    // τ_R = −1/λ_R is a time constant only for λ_R < 0; a neutral roll mode (λ_R = 0) never
+    // converges and is worse than Level 3, like an unstable one (Table VII's largest τ_R,
+    // 10 s, is the Level 3 limit).
+    let m = mission(Standard::Mil8785C, Class::IV, Category::A);
+    let mut d = blank();
+    for root in [0.0, 1e-9] {
+        d.roll_root = Ok(Some(root));
+        let r = row_of(&d, &m, "tau_R");
+        assert_eq!(
+            (r.level, r.measured),
+            (Some(Level::WorseThanThree), None),
+            "{root}"
+        );
+    }
+    // Just stable enough: τ_R = 10 s is Level 3.
+    d.roll_root = Ok(Some(-0.1));
+    let r = row_of(&d, &m, "tau_R");
+    assert_eq!((r.level, r.measured), (Some(Level::Three), Some(10.0)));
+}
+
+#[test]
+fn class_iii_dutch_roll_provisions_of_table_vi() {
+    // Table VI: "a ζ_d of 0.7 is the maximum required for Class III" — ζ_d = 0.7 exactly
+    // meets the ζ_d ω_nd requirement (ω_nd = 0.45: ζω = 0.315 < 0.35); and Class III may
+    // be excepted from the minimum ω_nd with procuring-activity approval. Both notes are
+    // stated on the rows of Class III only.
+    let mut d = blank();
+    d.dutch_roll = Ok(Some(Oscillation {
+        wn: 0.45,
+        zeta: 0.7,
+    }));
+    let iii = mission(Standard::Mil8785C, Class::III, Category::A);
+    let iv = mission(Standard::Mil8785C, Class::IV, Category::A);
+    assert_eq!(row_of(&d, &iii, "zeta_d_wn_d").level, Some(Level::One));
+    assert_eq!(row_of(&d, &iv, "zeta_d_wn_d").level, Some(Level::Two));
+    assert!(
+        row_of(&d, &iii, "zeta_d")
+            .note
+            .contains("0.7 is the maximum required for Class III")
+    );
+    assert!(row_of(&d, &iv, "zeta_d").note.is_empty());
+    assert!(
+        row_of(&d, &iii, "wn_d")
+            .note
+            .contains("Class III may be excepted")
+    );
+    assert!(row_of(&d, &iv, "wn_d").note.is_empty());
+}

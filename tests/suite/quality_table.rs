@@ -370,3 +370,72 @@ fn the_dutch_roll_phi_over_beta_increment_raises_the_zeta_wn_floor() {
     }));
     assert_eq!(level_of(&d, &m, "zeta_d_wn_d"), Level::One);
 }
+
+#[test]
+fn the_sideslip_excursion_limits_are_strict_maxima_from_the_standard() {
+    // 3.3.2.4 is not graded (the k normalization and Figures 4–6 are not implemented), but
+    // its adverse-sideslip limits are the bounds its row reports. From the table: Δβ/k less
+    // than 6° (Category A) or 10° (B, C) at Level 1 and 15° at Level 2, strict; no Level 3.
+    use phugoid::quality::criteria;
+    let all: Vec<Row> = rows()
+        .into_iter()
+        .filter(|r| r.crit == "dbeta_over_k_adverse")
+        .collect();
+    assert_eq!(all.len(), 3);
+    for row in &all {
+        assert!(row.strict && row.min.is_none(), "line {}", row.line);
+        let max = row.max.unwrap();
+        let i = match row.level {
+            Level::One => 0,
+            Level::Two => 1,
+            other => panic!("line {}: {other:?}", row.line),
+        };
+        for &(cat, _) in &row.cats {
+            let b = criteria::sideslip_excursion_adverse_deg(cat)[i];
+            let ctx = format!("line {}: {cat:?} < {max}", row.line);
+            assert!(b.contains(max - 1e-6), "{ctx}");
+            assert!(!b.contains(max), "{ctx}: the limit itself is outside");
+            assert!(!b.contains(max + 1e-6), "{ctx}");
+            for &class in &row.classes {
+                let m = Mission {
+                    standard: Standard::Mil8785C,
+                    class,
+                    category: cat,
+                    phase: None,
+                };
+                let r = row_of(&blank(), &m, "dbeta_over_k");
+                assert_eq!(r.bounds[i], format!("< {max}"), "{ctx}");
+                assert_eq!(r.bounds[2], "none", "{ctx}");
+            }
+        }
+    }
+}
+
+#[test]
+fn bounds_are_reported_to_four_significant_figures() {
+    // Table VI with the |φ/β| increment just above its trigger: ω_nd = 2 rad/s, |φ/β| =
+    // 5.0617, ω²|φ/β| = 20.2468; the ζ_d ω_nd floors are 0.35 + 0.014 × 0.2468 = 0.3534552,
+    // 0.05 + 0.009 × 0.2468 = 0.0522212 and 0.005 × 0.2468 = 0.001234 rad/s, reported as
+    // "> 0.3535", "> 0.0522" and "> 1.234e-3" (four decimals would print 0.0012, two
+    // figures). At |φ/β| = 5.5 (ω²|φ/β| = 22) the Level 3 floor is 0.005 × 2 = 0.01, the
+    // smallest value printed with decimals. Zero prints as 0: Table VI's Level 3 ζ_d "> 0".
+    let m = Mission {
+        standard: Standard::Mil8785C,
+        class: Class::IV,
+        category: Category::A,
+        phase: None,
+    };
+    let mut d = blank();
+    d.dutch_roll = Ok(Some(Oscillation { wn: 2.0, zeta: 0.3 }));
+    d.phi_over_beta = Some(5.0617);
+    assert_eq!(
+        row_of(&d, &m, "zeta_d_wn_d").bounds,
+        ["> 0.3535", "> 0.0522", "> 1.234e-3"]
+    );
+    d.phi_over_beta = Some(5.5);
+    assert_eq!(
+        row_of(&d, &m, "zeta_d_wn_d").bounds,
+        ["> 0.378", "> 0.068", "> 0.01"]
+    );
+    assert_eq!(row_of(&d, &m, "zeta_d").bounds[2], "> 0");
+}
