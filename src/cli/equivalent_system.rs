@@ -1,5 +1,6 @@
 //! `phugoid equivalent-system`: the low-order equivalent system of the pitch response of
-//! the (augmented) aircraft (MIL-F-8785C 3.1.12, Durham §11.1.2).
+//! the (augmented) aircraft (MIL-F-8785C 3.1.12, Durham §11.1.2); `--fit p,beta` the
+//! lateral-directional one ([`super::equivalent_lateral`]).
 
 use clap::Args;
 use serde::Serialize;
@@ -15,32 +16,39 @@ use phugoid::units::{Dimension, Quantity};
 #[derive(Args)]
 pub struct EquivalentSystemArgs {
     #[command(flatten)]
-    model: ModelArgs,
+    pub(super) model: ModelArgs,
     /// The pilot's input (the reference of the closed loop).
     #[arg(long, default_value = "elevator")]
     input: String,
-    /// Responses fitted together: q alone, or q and n_z with a shared short period.
-    #[arg(long, default_value = "q", value_parser = ["q", "q,nz"])]
-    fit: String,
+    /// Responses fitted together: q alone, or q and n_z with a shared short period; p alone,
+    /// or p and beta with a shared roll, spiral and Dutch roll (lateral-directional).
+    #[arg(long, default_value = "q", value_parser = ["q", "q,nz", "p", "p,beta"])]
+    pub(super) fit: String,
+    /// The pilot's roll input of a lateral fit (p/δ_a).
+    #[arg(long, default_value = "aileron")]
+    pub(super) aileron_input: String,
+    /// The pilot's yaw input of a lateral fit (β/δ_r).
+    #[arg(long, default_value = "rudder")]
+    pub(super) rudder_input: String,
     /// Lowest frequency of the fit, e.g. 0.1 or 0.1rad/s (bare: rad/s).
     #[arg(long, default_value = "0.1", value_parser = quantity)]
-    freq_min: Quantity,
+    pub(super) freq_min: Quantity,
     /// Highest frequency of the fit (as --freq-min).
     #[arg(long, default_value = "10", value_parser = quantity)]
-    freq_max: Quantity,
+    pub(super) freq_max: Quantity,
     /// Number of log-spaced frequencies.
     #[arg(long, default_value_t = 50)]
-    points: usize,
+    pub(super) points: usize,
     /// Hold 1/T_θ2 at the airframe's value (the q/δ zero of the model before the laws).
     #[arg(long)]
-    fix_t_theta2: bool,
+    pub(super) fix_t_theta2: bool,
     /// Iteration cap of each start of the Levenberg–Marquardt fit.
     #[arg(long, default_value_t = 200)]
-    max_iterations: usize,
+    pub(super) max_iterations: usize,
     /// Write an SVG figure: the high-order and fitted Bode magnitude and phase of each
     /// response overlaid, the mismatch shaded between them.
     #[arg(long, value_name = "FILE.svg")]
-    plot: Option<std::path::PathBuf>,
+    pub(super) plot: Option<std::path::PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -65,7 +73,7 @@ pub fn pitch_model<'a>(models: &'a [StateSpace], input: &str) -> Result<&'a Stat
         })
 }
 
-fn options(args: &EquivalentSystemArgs) -> Result<Options, Failure> {
+pub(super) fn options(args: &EquivalentSystemArgs) -> Result<Options, Failure> {
     let f = |q: &Quantity, what: &str| model_time(q, what, "s", Dimension::Frequency);
     Ok(Options {
         freq_min: f(&args.freq_min, "--freq-min")?,
@@ -150,6 +158,9 @@ fn figure(
 }
 
 pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
+    if args.fit.starts_with('p') {
+        return super::equivalent_lateral::run(args);
+    }
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
     let ss = pitch_model(&prepared.models, &args.input)?;
@@ -202,7 +213,7 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
     })
 }
 
-fn report_number(x: f64) -> String {
+pub(super) fn report_number(x: f64) -> String {
     phugoid::units::format_echo(x)
 }
 

@@ -57,6 +57,14 @@ pub struct FlyingQualitiesArgs {
     /// The pilot's pitch input of the equivalent system.
     #[arg(long, default_value = "elevator")]
     pub equivalent_input: String,
+    /// The pilot's roll input of the lateral equivalent system (p/δ_a); the roll-mode,
+    /// spiral, Dutch-roll and 3.5.3 roll-delay rows use that fit when the lateral model is
+    /// augmented (or with `--equivalent-system`).
+    #[arg(long, default_value = "aileron")]
+    pub aileron_input: String,
+    /// The pilot's yaw input of the lateral equivalent system (β/δ_r).
+    #[arg(long, default_value = "rudder")]
+    pub rudder_input: String,
     /// Output format.
     #[arg(long, value_parser = choice::<Format>(), ignore_case = true, default_value = "table")]
     pub format: Format,
@@ -74,6 +82,8 @@ struct Json<'a> {
     measured: &'a FlightData,
     #[serde(skip_serializing_if = "Option::is_none")]
     equivalent_system: Option<&'a quality::equivalent::PitchFit>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lateral_equivalent_system: Option<&'a quality::equivalent::LateralFit>,
 }
 
 pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
@@ -97,6 +107,10 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         super::equivalent_system::pitch_model(&prepared.models, &args.equivalent_input)
             .ok()
             .cloned();
+    let open_lateral =
+        super::equivalent_lateral::lateral_model(&prepared.models, &args.aileron_input)
+            .ok()
+            .cloned();
     let prepared =
         super::with_feedback(&args.law, &args.file, &aircraft, prepared, UnitSystem::Si)?;
     // Augmented in pitch: a law changed the longitudinal model (a yaw damper alone does not
@@ -104,6 +118,10 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
     let augmented = open_pitch.is_some_and(|open| {
         super::equivalent_system::pitch_model(&prepared.models, &args.equivalent_input)
             .is_ok_and(|closed| *closed != open)
+    });
+    let lateral_augmented = open_lateral.as_ref().is_some_and(|open| {
+        super::equivalent_lateral::lateral_model(&prepared.models, &args.aileron_input)
+            .is_ok_and(|closed| closed != open)
     });
     let given = args
         .airspeed
@@ -146,6 +164,21 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
             ),
         }
     }
+    let mut lateral = None;
+    if args.equivalent_system || lateral_augmented {
+        match lateral_equivalent(args, &aircraft, &prepared, open_lateral.as_ref(), airspeed_m_s) {
+            Ok((fit, ss)) => {
+                apply_lateral(&mut data, &fit);
+                assessment = quality::assess(&data, &request.mission);
+                lateral = Some((fit, ss));
+            }
+            Err(f) => eprintln!(
+                "warning: no lateral equivalent system ({}); the roll-mode, spiral and \
+                 Dutch-roll criteria use the eigenvalues of the augmented model",
+                f.message
+            ),
+        }
+    }
     if let Some(path) = &args.plot {
         let svg = phugoid::plot::flying_qualities_figure(&aircraft.name, &data, &assessment)
             .map_err(Failure::analysis)?;
@@ -171,9 +204,35 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
                 tables.push(p);
                 tables.push(super::equivalent_system::high_order_table(ss)?);
             }
+            if let Some((fit, ss)) = &lateral {
+                let unit = |name: &str| {
+                    ss.inputs
+                        .iter()
+                        .find(|s| s.name == name)
+                        .map_or("1", |s| s.unit.as_str())
+                };
+                let mut p = super::equivalent_lateral::parameter_table(
+                    fit,
+                    unit(&fit.aileron),
+                    unit(fit.rudder.as_deref().unwrap_or("")),
+                );
+                p.title = format!(
+                    "lateral-directional equivalent system of p/{}{} (the roll-mode, spiral, \
+                     Dutch-roll and 3.5.3 roll rows use it)",
+                    fit.aileron,
+                    fit.rudder
+                        .as_ref()
+                        .map_or(String::new(), |r| format!(" and beta/{r}"))
+                );
+                tables.push(p);
+                tables.push(super::equivalent_system::high_order_table(ss)?);
+            }
             let mut out = report::render_tables(&tables);
             if let Some((fit, _)) = &loes {
                 out.push_str(&super::equivalent_system::summary(fit));
+            }
+            if let Some((fit, _)) = &lateral {
+                out.push_str(&super::equivalent_lateral::summary(fit));
             }
             for n in notes {
                 out.push_str(&n);
@@ -192,6 +251,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
             assessment: &assessment,
             measured: &data,
             equivalent_system: loes.as_ref().map(|(f, _)| f),
+            lateral_equivalent_system: lateral.as_ref().map(|(f, _)| f),
         })
         .map_err(Failure::analysis)?,
     };
@@ -272,4 +332,49 @@ fn apply_equivalent(
         );
     }
     data.time_delay_s = Some(p.tau_theta_s);
+}
+
+/// The lateral equivalent system of the lateral model (p and β, default band), the β zeros
+/// held at the airframe's (`open`, before the laws).
+fn lateral_equivalent(
+    args: &FlyingQualitiesArgs,
+    aircraft: &phugoid::aircraft::Aircraft,
+    prepared: &phugoid::flight_condition::PreparedModels,
+    open: Option<&phugoid::state_space::StateSpace>,
+    airspeed_m_s: Option<f64>,
+) -> Result<
+    (
+        quality::equivalent::LateralFit,
+        phugoid::state_space::StateSpace,
+    ),
+    Failure,
+> {
+    let ss = super::equivalent_lateral::lateral_model(&prepared.models, &args.aileron_input)?;
+    let open = open.unwrap_or(ss);
+    let (f, _) = super::equivalent_lateral::fit(
+        aircraft,
+        ss,
+        open,
+        UnitSystem::Si,
+        airspeed_m_s,
+        &args.aileron_input,
+        Some(&args.rudder_input),
+        &quality::equivalent::Options::default(),
+    )?;
+    Ok((f, ss.clone()))
+}
+
+/// The roll, spiral and Dutch-roll roots and the roll delay of the lateral fit in place of
+/// the eigenvalue-based ones (MIL-F-8785C 3.1.12): λ_R = −1/T_R, λ_S = −1/T_S, no coupled
+/// roll–spiral pair; |φ/β| stays the eigenvector's.
+fn apply_lateral(data: &mut FlightData, fit: &quality::equivalent::LateralFit) {
+    let p = &fit.parameters;
+    data.dutch_roll = Ok(Some(quality::Oscillation {
+        wn: p.wn_d,
+        zeta: p.zeta_d,
+    }));
+    data.roll_root = Ok(Some(-p.one_over_t_r));
+    data.spiral_root = Ok(Some(-p.one_over_t_s));
+    data.roll_spiral = Ok(None);
+    data.roll_time_delay_s = Some(p.tau_p_s);
 }

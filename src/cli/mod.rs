@@ -24,6 +24,7 @@ use phugoid::units::{Dimension, Quantity, UnitSystem, ValueList};
 mod allocate;
 mod completions;
 mod design;
+mod equivalent_lateral;
 mod equivalent_system;
 mod flying_qualities;
 mod inertia;
@@ -136,7 +137,9 @@ enum Command {
         phugoid equivalent-system aircraft/a4-skyhawk.toml --feedback elevator=0.222*q --actuator elevator=0.05s --fit q,nz --format csv\n      \
             q and n_z fitted together: quantity, unit, value, fixed, mismatch_rise_plus_10pct, ...\n  \
         phugoid equivalent-system aircraft/a4-skyhawk.toml --feedback elevator=0.222*q --actuator elevator=0.05s --fix-t-theta2 --format json\n      \
-            1/T_theta2 held at the airframe's value; every result as JSON (docs/output.md)"
+            1/T_theta2 held at the airframe's value; every result as JSON (docs/output.md)\n  \
+        phugoid equivalent-system aircraft/a4-skyhawk.toml --fit p,beta --actuator aileron=0.05s\n      \
+            lateral-directional: roll mode, spiral, Dutch roll and the equivalent roll delay from p and beta"
     )]
     EquivalentSystem(equivalent_system::EquivalentSystemArgs),
     /// Transfer functions, zeros, steady states, Bode, margins, time responses (Durham §9.5, §10.1.5, §10.2.5, app. D).

@@ -655,6 +655,17 @@ pub fn assess(data: &FlightData, mission: &Mission) -> Assessment {
             ),
             Some(t) => spec.graded(t, b, ""),
         });
+        // The roll axis: MIL-STD-1797A 4.5.1.1 applies the same 0.10/0.20/0.25 s to the
+        // equivalent roll delay τ_ep of φ/δ_a (reference notes §4, unverified).
+        if let Some(t) = data.roll_time_delay_s {
+            let spec = Spec::new(
+                "3.5.3",
+                "equivalent roll time delay τ_ep (Table XV values)",
+                "tau_e_roll",
+                "s",
+            );
+            out.push(spec.graded(t, b, "lateral equivalent system of p/δ_a"));
+        }
     }
 
     let overall = out.iter().filter_map(|c| c.level).max();

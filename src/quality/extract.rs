@@ -95,6 +95,7 @@ pub fn extract(models: &[StateSpace], opts: &ExtractOptions) -> FlightData {
         step_roll: Err("no lateral-directional model with beta and p states".into()),
         roll_time: Err("no lateral-directional model with beta and p states".into()),
         time_delay_s: None,
+        roll_time_delay_s: None,
     };
 
     if let (Some(ss), Some(analysis)) = (long, long_analysis) {

@@ -110,6 +110,10 @@ pub struct FlightData {
     pub roll_time: Result<RollTime, String>,
     /// Equivalent time delay of the model (s), `None` for a model with no delay.
     pub time_delay_s: Option<f64>,
+    /// Equivalent roll time delay τ_ep (s) of a lateral equivalent system, `None` when no
+    /// lateral equivalent system was fitted (no 3.5.3 roll row then).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_time_delay_s: Option<f64>,
 }
 
 /// The outcome of one criterion.

@@ -126,6 +126,7 @@ fn mission_criteria(request: &quality::Request) -> Vec<String> {
         step_roll: Err(String::new()),
         roll_time: Err(String::new()),
         time_delay_s: None,
+        roll_time_delay_s: None,
     };
     criterion_names(&quality::assess(&data, &request.mission).criteria)
 }

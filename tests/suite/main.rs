@@ -16,6 +16,7 @@ mod design;
 mod eigen_clusters;
 mod eigen_large;
 mod equivalent;
+mod equivalent_lateral;
 mod f16_check_case;
 mod fuzz;
 mod inertia_cli;

@@ -31,6 +31,7 @@ pub(crate) fn blank() -> FlightData {
         step_roll: none(),
         roll_time: none(),
         time_delay_s: None,
+        roll_time_delay_s: None,
     }
 }
 

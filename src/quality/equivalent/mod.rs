@@ -17,9 +17,11 @@
 //! several starts (every oscillatory or pair of real non-phugoid poles in the band, and the
 //! band's centre), deterministic, with an iteration cap.
 
+pub mod lateral;
 pub mod lm;
 pub mod setup;
 
+pub use lateral::{LateralFit, LateralParameters, LateralTargets, fit_lateral};
 pub use lm::Stop;
 pub use setup::{Response, pitch_targets, targets};
 
@@ -69,6 +71,18 @@ pub enum LoesError {
         /// The best fit found.
         fit: Box<PitchFit>,
     },
+    /// The lateral-directional fit hit its iteration cap: the best point and its mismatch.
+    #[error(
+        "the lateral equivalent-system fit did not converge in {} iterations: best point {} \
+         with mismatch {:.4}",
+        fit.iterations,
+        fit.parameters.describe(),
+        fit.mismatch
+    )]
+    LateralNotConverged {
+        /// The best fit found.
+        fit: Box<LateralFit>,
+    },
 }
 
 impl crate::error::Classify for LoesError {
@@ -76,7 +90,9 @@ impl crate::error::Classify for LoesError {
         use crate::error::ErrorKind;
         match self {
             LoesError::Transfer(e) => e.kind(),
-            LoesError::NotConverged { .. } => ErrorKind::Analysis,
+            LoesError::NotConverged { .. } | LoesError::LateralNotConverged { .. } => {
+                ErrorKind::Analysis
+            }
             _ => ErrorKind::Input,
         }
     }
