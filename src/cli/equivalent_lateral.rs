@@ -71,8 +71,7 @@ pub fn fit(
         .map(|b| b.zeros.iter().map(|z| z.complex()).collect())
         .unwrap_or_default();
     let (p, beta) = lateral::lateral_functions(ss, aileron, rudder, &ctx).map_err(Failure::of)?;
-    let targets =
-        lateral::lateral_targets(&p, beta.as_ref(), &zeros, opts).map_err(Failure::of)?;
+    let targets = lateral::lateral_targets(&p, beta.as_ref(), &zeros, opts).map_err(Failure::of)?;
     let fit = equivalent::fit_lateral(&targets, opts).map_err(Failure::of)?;
     for w in &fit.warnings {
         eprintln!("warning: {w}");
@@ -145,7 +144,11 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
         let svg = figure(&aircraft.name, &fit, &targets)?;
         super::output::write_file(path, svg.as_bytes(), true)?;
     }
-    let table = parameter_table(&fit, &unit_of(ss, aileron), &unit_of(ss, &args.rudder_input));
+    let table = parameter_table(
+        &fit,
+        &unit_of(ss, aileron),
+        &unit_of(ss, &args.rudder_input),
+    );
     Ok(match args.model.format {
         Format::Table => {
             let mut t = table;
@@ -227,7 +230,12 @@ pub fn parameter_table(fit: &LateralFit, aileron_unit: &str, rudder_unit: &str) 
         ("zeta_d".into(), "1".into(), p.zeta_d, false),
         ("one_over_t_r".into(), "1/s".into(), p.one_over_t_r, false),
         ("one_over_t_s".into(), "1/s".into(), p.one_over_t_s, false),
-        ("k_phi".into(), format!("rad/s/{aileron_unit}"), p.k_phi, false),
+        (
+            "k_phi".into(),
+            format!("rad/s/{aileron_unit}"),
+            p.k_phi,
+            false,
+        ),
         ("wn_phi".into(), "rad/s".into(), p.wn_phi, false),
         ("zeta_phi".into(), "1".into(), p.zeta_phi, false),
         ("tau_p_s".into(), "s".into(), p.tau_p_s, false),

@@ -166,7 +166,13 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
     }
     let mut lateral = None;
     if args.equivalent_system || lateral_augmented {
-        match lateral_equivalent(args, &aircraft, &prepared, open_lateral.as_ref(), airspeed_m_s) {
+        match lateral_equivalent(
+            args,
+            &aircraft,
+            &prepared,
+            open_lateral.as_ref(),
+            airspeed_m_s,
+        ) {
             Ok((fit, ss)) => {
                 apply_lateral(&mut data, &fit);
                 assessment = quality::assess(&data, &request.mission);

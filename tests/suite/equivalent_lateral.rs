@@ -23,7 +23,11 @@ fn a4() -> (StateSpace, OutputContext) {
     };
     let prepared = prepare_models(&a4, &si).unwrap();
     let ctx = transfer::output_context(&a4, UnitSystem::Si, prepared.airspeed_m_s, None);
-    let lat = prepared.models.iter().find(|m| m.name == "lateral").unwrap();
+    let lat = prepared
+        .models
+        .iter()
+        .find(|m| m.name == "lateral")
+        .unwrap();
     (lat.clone(), ctx)
 }
 
@@ -80,13 +84,30 @@ fn the_bare_lateral_airframe_is_its_own_equivalent_system() {
     let (ss, _) = a4();
     let f = fit(&ss, &Options::default()).unwrap();
     let p = &f.parameters;
-    eprintln!("{} M = {:e} {:?} {}", p.describe(), f.mismatch, f.stop, f.iterations);
+    eprintln!(
+        "{} M = {:e} {:?} {}",
+        p.describe(),
+        f.mismatch,
+        f.stop,
+        f.iterations
+    );
     let (wn, zeta, roll, spiral) = lateral_modes(&ss);
     assert!((p.wn_d - wn).abs() <= 1e-6 * wn, "{} vs {wn}", p.wn_d);
     assert!((p.zeta_d - zeta).abs() <= 1e-6, "{} vs {zeta}", p.zeta_d);
-    assert!((p.one_over_t_r + roll).abs() <= 1e-6 * roll.abs(), "{} vs {roll}", p.one_over_t_r);
-    assert!((p.one_over_t_s + spiral).abs() <= 1e-6 * spiral.abs(), "{} vs {spiral}", p.one_over_t_s);
-    assert!(p.tau_p_s.abs() <= 1e-6 && p.tau_beta_s.unwrap().abs() <= 1e-6, "{p:?}");
+    assert!(
+        (p.one_over_t_r + roll).abs() <= 1e-6 * roll.abs(),
+        "{} vs {roll}",
+        p.one_over_t_r
+    );
+    assert!(
+        (p.one_over_t_s + spiral).abs() <= 1e-6 * spiral.abs(),
+        "{} vs {spiral}",
+        p.one_over_t_s
+    );
+    assert!(
+        p.tau_p_s.abs() <= 1e-6 && p.tau_beta_s.unwrap().abs() <= 1e-6,
+        "{p:?}"
+    );
     assert!(f.mismatch <= 1e-9, "{}", f.mismatch);
     assert!(f.stop.converged());
 }
@@ -105,17 +126,28 @@ fn an_aileron_actuator_comes_back_as_the_equivalent_roll_delay() {
         let p = &f.parameters;
         eprintln!("lag {lag}: {} M = {:.4e}", p.describe(), f.mismatch);
         let x = (10.0 * lag).powi(2);
-        assert!((p.tau_p_s - lag).abs() <= 2.0 * lag * x, "{lag}: tau_p {}", p.tau_p_s);
+        assert!(
+            (p.tau_p_s - lag).abs() <= 2.0 * lag * x,
+            "{lag}: tau_p {}",
+            p.tau_p_s
+        );
         for (name, ours, eig) in [
             ("wn_d", p.wn_d, wn),
             ("zeta_d", p.zeta_d, zeta),
             ("roll", -p.one_over_t_r, roll),
             ("spiral", -p.one_over_t_s, spiral),
         ] {
-            assert!((ours / eig - 1.0).abs() <= x / 2.0, "{lag}: {name} {ours} vs {eig}");
+            assert!(
+                (ours / eig - 1.0).abs() <= x / 2.0,
+                "{lag}: {name} {ours} vs {eig}"
+            );
         }
         assert!(p.tau_beta_s.unwrap() <= 0.1 * p.tau_p_s, "{lag}: {p:?}");
-        assert!(f.mismatch <= 1.0 && f.stop.converged(), "{lag}: {}", f.mismatch);
+        assert!(
+            f.mismatch <= 1.0 && f.stop.converged(),
+            "{lag}: {}",
+            f.mismatch
+        );
     }
 }
 
@@ -149,14 +181,21 @@ fn the_yaw_damped_a4_agrees_with_scipy() {
     ];
     for (name, ours, theirs) in scipy {
         let rel = (ours - theirs).abs() / theirs.abs();
-        assert!(rel <= 1e-4, "{name}: ours {ours}, scipy {theirs} ({rel:.1e})");
+        assert!(
+            rel <= 1e-4,
+            "{name}: ours {ours}, scipy {theirs} ({rel:.1e})"
+        );
     }
     // The equivalent roll mode is not the closed loop's −2.50 root: with the washout the
     // fitted φ numerator (ζ_φ ≈ 1, zeros near −2.1 and −3.4) takes it, and scipy from the
     // start at −2.50 lands on the same minimum.
     let a = modes::analyze(&ss).unwrap();
     let roll = a.modes.iter().find(|m| m.kind == ModeKind::Roll).unwrap();
-    assert!((roll.eigenvalue.re + 2.501211).abs() <= 1e-6, "{:?}", roll.eigenvalue);
+    assert!(
+        (roll.eigenvalue.re + 2.501211).abs() <= 1e-6,
+        "{:?}",
+        roll.eigenvalue
+    );
     assert!(p.one_over_t_r < 0.2);
 }
 
@@ -165,7 +204,10 @@ fn an_aileron_that_does_not_reach_p_is_named() {
     let (mut ss, ctx) = a4();
     ss.b.column_mut(0).fill(0.0);
     let e = lateral::lateral_functions(&ss, "aileron", Some("rudder"), &ctx).unwrap_err();
-    assert_eq!(e.to_string(), "no path from aileron to p: aileron moves no state");
+    assert_eq!(
+        e.to_string(),
+        "no path from aileron to p: aileron moves no state"
+    );
     assert_eq!(e.kind(), ErrorKind::Input);
 }
 
@@ -187,28 +229,51 @@ fn a_lateral_fit_that_hits_its_cap_reports_the_best_point() {
 #[test]
 fn the_lateral_equivalent_system_command() {
     use crate::common::run;
-    let base = ["equivalent-system", "aircraft/a4-skyhawk.toml", "--fit", "p,beta"];
+    let base = [
+        "equivalent-system",
+        "aircraft/a4-skyhawk.toml",
+        "--fit",
+        "p,beta",
+    ];
     let mut args = base.to_vec();
     args.extend(["--feedback", "rudder=-1*r*washout(1)", "--format", "csv"]);
     let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
     let value = |q: &str| -> f64 {
-        let line = out.lines().find(|l| l.starts_with(&format!("{q},"))).unwrap();
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("{q},")))
+            .unwrap();
         line.split(',').nth(2).unwrap().parse().unwrap()
     };
-    for (q, scipy) in [("wn_d", 3.871194634), ("tau_p_s", 0.002571180616), ("mismatch", 2.104263107)] {
+    for (q, scipy) in [
+        ("wn_d", 3.871194634),
+        ("tau_p_s", 0.002571180616),
+        ("mismatch", 2.104263107),
+    ] {
         assert!((value(q) / scipy - 1.0).abs() <= 1e-4, "{q}: {}", value(q));
     }
     let mut args = base.to_vec();
-    args.extend(["--feedback", "rudder=-1*r*washout(1)", "--max-iterations", "1"]);
+    args.extend([
+        "--feedback",
+        "rudder=-1*r*washout(1)",
+        "--max-iterations",
+        "1",
+    ]);
     let (code, out, err) = run(&args);
     assert_eq!((code, out.as_str()), (1, ""));
-    assert!(err.contains("lateral equivalent-system fit did not converge in 1 iterations"), "{err}");
+    assert!(
+        err.contains("lateral equivalent-system fit did not converge in 1 iterations"),
+        "{err}"
+    );
     let mut args = base.to_vec();
     args.extend(["--aileron-input", "elevator"]);
     let (code, _, err) = run(&args);
     assert_eq!(code, 2);
-    assert!(err.contains("no model has a roll rate state p and the input \"elevator\""), "{err}");
+    assert!(
+        err.contains("no model has a roll rate state p and the input \"elevator\""),
+        "{err}"
+    );
     let mut args = base.to_vec();
     args.extend(["--freq-min", "20", "--freq-max", "100"]);
     let (code, _, err) = run(&args);
@@ -239,7 +304,10 @@ fn flying_qualities_of_the_yaw_damped_aircraft_use_the_lateral_fit() {
     };
     let out = fq(&["--feedback", "rudder=-1*r*washout(1)"]);
     let row = |q: &str| -> Vec<String> {
-        let line = out.lines().find(|l| l.split(',').nth(1) == Some(q)).unwrap();
+        let line = out
+            .lines()
+            .find(|l| l.split(',').nth(1) == Some(q))
+            .unwrap();
         line.split(',').map(str::to_string).collect()
     };
     let measured = |q: &str| row(q)[3].parse::<f64>().unwrap();

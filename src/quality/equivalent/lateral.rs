@@ -248,7 +248,9 @@ fn init_gain_delay(targets: &mut [Response], k: f64, p: &mut P, nb: usize) {
             let o = own(&r);
             let gain_db = (0..n).map(|i| o[2 * i]).sum::<f64>() / n as f64;
             let w = &targets[ti].freq;
-            let num: f64 = (0..n).map(|i| w[i] * (o[2 * i + 1] / sk).to_radians()).sum();
+            let num: f64 = (0..n)
+                .map(|i| w[i] * (o[2 * i + 1] / sk).to_radians())
+                .sum();
             let den: f64 = w.iter().map(|w| w * w).sum();
             x[kj] = gain_db;
             x[tj] = (-num / den).clamp(0.0, 1.0);
@@ -269,7 +271,11 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
     let with_beta = targets.responses.len() > 1;
     let k = opts.phase_weight;
     let (wlo, whi) = (opts.freq_min, opts.freq_max);
-    let nb = if with_beta { targets.beta_start.len().min(3) } else { 0 };
+    let nb = if with_beta {
+        targets.beta_start.len().min(3)
+    } else {
+        0
+    };
     let mut free: Vec<usize> = (0..8).collect();
     if with_beta {
         free.extend([8, 9]);
@@ -277,18 +283,46 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
     }
     let b = 10.0 * whi;
     let lower_all: P = [
-        wlo / 10.0, -0.9, wlo / 100.0, -whi, -400.0, wlo / 10.0, -0.9, 0.0, -400.0, 0.0, -b, -b, -b,
+        wlo / 10.0,
+        -0.9,
+        wlo / 100.0,
+        -whi,
+        -400.0,
+        wlo / 10.0,
+        -0.9,
+        0.0,
+        -400.0,
+        0.0,
+        -b,
+        -b,
+        -b,
     ];
     let upper_all: P = [
-        whi * 10.0, 10.0, whi * 10.0, whi, 400.0, whi * 10.0, 10.0, 1.0, 400.0, 1.0, b, b, b,
+        whi * 10.0,
+        10.0,
+        whi * 10.0,
+        whi,
+        400.0,
+        whi * 10.0,
+        10.0,
+        1.0,
+        400.0,
+        1.0,
+        b,
+        b,
+        b,
     ];
-    let typical_all: P = [1.0, 0.1, 0.1, 0.01, 1.0, 1.0, 0.1, 0.01, 1.0, 0.01, 0.1, 0.1, 0.1];
+    let typical_all: P = [
+        1.0, 0.1, 0.1, 0.01, 1.0, 1.0, 0.1, 0.01, 1.0, 0.01, 0.1, 0.1, 0.1,
+    ];
     let pick = |v: &P| free.iter().map(|&j| v[j]).collect::<Vec<f64>>();
     let (lower, upper, typical) = (pick(&lower_all), pick(&upper_all), pick(&typical_all));
     let mut work = targets.responses.clone();
     let mut best: Option<(P, lm::Outcome, Vec<Complex<f64>>)> = None;
     for st in &targets.starts {
-        let mut p: P = [st[0], st[1], st[2], st[3], 0.0, st[4], st[5], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let mut p: P = [
+            st[0], st[1], st[2], st[3], 0.0, st[4], st[5], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        ];
         for i in 0..nb {
             p[10 + i] = targets.beta_start[i];
         }
@@ -303,7 +337,15 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
         let tg = &work;
         let res = |x: &[f64], out: &mut Vec<f64>| residuals(tg, k, &full(x), nb, out);
         let jac = |x: &[f64], out: &mut DMatrix<f64>| jacobian(tg, k, &full(x), &free, out);
-        let o = lm::minimize(res, Some(&jac), &pick(&p), &lower, &upper, &typical, opts.max_iterations);
+        let o = lm::minimize(
+            res,
+            Some(&jac),
+            &pick(&p),
+            &lower,
+            &upper,
+            &typical,
+            opts.max_iterations,
+        );
         let pf = full(&o.p);
         if best.as_ref().is_none_or(|(_, b, _)| o.sum_sq < b.sum_sq) {
             best = Some((pf, o, work.iter().map(|t| t.sign).collect()));
@@ -327,7 +369,11 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
         .map(|&j| {
             let at = |f: f64| {
                 let mut x = p;
-                x[j] = if matches!(j, 4 | 8) { p[j] + 20.0 * f.log10() } else { p[j] * f };
+                x[j] = if matches!(j, 4 | 8) {
+                    p[j] + 20.0 * f.log10()
+                } else {
+                    p[j] * f
+                };
                 mismatches(&work, k, &x, nb).iter().sum::<f64>() - total
             };
             Sensitivity {
@@ -430,7 +476,12 @@ pub fn lateral_targets(
     let grid = freq::log_grid(opts.freq_min, opts.freq_max, opts.points)
         .map_err(|e| LoesError::Band(format!("--frequencies/--points: {e}")))?;
     let (wlo, whi) = (opts.freq_min, opts.freq_max);
-    let poles: Vec<Complex<f64>> = p.poles.iter().map(|r| r.complex()).filter(|z| z.norm() > 0.0).collect();
+    let poles: Vec<Complex<f64>> = p
+        .poles
+        .iter()
+        .map(|r| r.complex())
+        .filter(|z| z.norm() > 0.0)
+        .collect();
     let dutch: Vec<(f64, f64)> = poles
         .iter()
         .filter(|z| z.im > 0.0 && z.norm() >= wlo && z.norm() <= whi)
@@ -438,29 +489,58 @@ pub fn lateral_targets(
         .take(3)
         .collect();
     if dutch.is_empty() {
-        let mags: Vec<String> = poles.iter().filter(|z| z.im > 0.0).map(|z| format!("{:.4}", z.norm())).collect();
+        let mags: Vec<String> = poles
+            .iter()
+            .filter(|z| z.im > 0.0)
+            .map(|z| format!("{:.4}", z.norm()))
+            .collect();
         return Err(LoesError::Band(format!(
             "the frequency range {wlo}-{whi} rad/s holds no Dutch roll of p/{}: the model's \
              oscillatory poles have |lambda| = {} rad/s; choose a range that contains the \
              Dutch roll",
             p.input.name,
-            if mags.is_empty() { "none".to_string() } else { mags.join(", ") }
+            if mags.is_empty() {
+                "none".to_string()
+            } else {
+                mags.join(", ")
+            }
         )));
     }
-    let mut reals: Vec<f64> = poles.iter().filter(|z| z.im == 0.0).map(|z| -z.re).collect();
+    let mut reals: Vec<f64> = poles
+        .iter()
+        .filter(|z| z.im == 0.0)
+        .map(|z| -z.re)
+        .collect();
     reals.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
-    let spiral = reals.first().copied().unwrap_or(wlo / 10.0).clamp(-whi, whi);
-    let mut rolls: Vec<f64> = reals.iter().skip(1).copied().filter(|a| *a > 0.0 && *a <= 10.0 * whi).take(3).collect();
+    let spiral = reals
+        .first()
+        .copied()
+        .unwrap_or(wlo / 10.0)
+        .clamp(-whi, whi);
+    let mut rolls: Vec<f64> = reals
+        .iter()
+        .skip(1)
+        .copied()
+        .filter(|a| *a > 0.0 && *a <= 10.0 * whi)
+        .take(3)
+        .collect();
     if rolls.is_empty() {
         rolls.push((wlo * whi).sqrt());
     }
-    let zeros: Vec<Complex<f64>> = p.zeros.iter().map(|r| r.complex()).filter(|z| z.im > 0.0).collect();
+    let zeros: Vec<Complex<f64>> = p
+        .zeros
+        .iter()
+        .map(|r| r.complex())
+        .filter(|z| z.im > 0.0)
+        .collect();
     let mut starts = Vec::new();
     for &(wd, zd) in &dutch {
         let (wphi, zphi) = zeros
             .iter()
             .min_by(|a, b| (a.norm() - wd).abs().total_cmp(&(b.norm() - wd).abs()))
-            .map_or((wd, zd), |z| (z.norm(), (-z.re / z.norm()).clamp(-0.5, 5.0)));
+            .map_or((wd, zd), |z| {
+                (z.norm(), (-z.re / z.norm()).clamp(-0.5, 5.0))
+            });
         for &roll in &rolls {
             starts.push([wd, zd, roll, spiral, wphi, zphi]);
         }
@@ -474,30 +554,31 @@ pub fn lateral_targets(
         .take(3)
         .collect();
     let held = |z: &Complex<f64>| !real_in_band.contains(z);
-    let make = |f: &TransferFunction, zeros: Option<&[Complex<f64>]>| -> Result<Response, LoesError> {
-        let bode = freq::bode(f, &grid)?;
-        let fixed = grid
-            .iter()
-            .map(|&w| {
-                let s = Complex::new(0.0, w);
-                zeros.map_or(s, |z| z.iter().filter(|z| held(z)).map(|z| s - z).product())
+    let make =
+        |f: &TransferFunction, zeros: Option<&[Complex<f64>]>| -> Result<Response, LoesError> {
+            let bode = freq::bode(f, &grid)?;
+            let fixed = grid
+                .iter()
+                .map(|&w| {
+                    let s = Complex::new(0.0, w);
+                    zeros.map_or(s, |z| z.iter().filter(|z| held(z)).map(|z| s - z).product())
+                })
+                .collect();
+            Ok(Response {
+                is_q: false,
+                input: f.input.name.clone(),
+                output: f.output.name.clone(),
+                freq: grid.clone(),
+                high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
+                high_db: bode.mag_db,
+                high_deg: bode.phase_deg,
+                fixed,
+                sign: Complex::new(1.0, 0.0),
+                starts: Vec::new(),
+                fixed_poles: Vec::new(),
+                poles: f.poles.clone(),
             })
-            .collect();
-        Ok(Response {
-            is_q: false,
-            input: f.input.name.clone(),
-            output: f.output.name.clone(),
-            freq: grid.clone(),
-            high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
-            high_db: bode.mag_db,
-            high_deg: bode.phase_deg,
-            fixed,
-            sign: Complex::new(1.0, 0.0),
-            starts: Vec::new(),
-            fixed_poles: Vec::new(),
-            poles: f.poles.clone(),
-        })
-    };
+        };
     let mut responses = vec![make(p, None)?];
     if let Some(b) = beta {
         responses.push(make(b, Some(beta_zeros))?);
@@ -506,12 +587,20 @@ pub fn lateral_targets(
         responses,
         starts,
         beta_zeros: if beta.is_some() {
-            beta_zeros.iter().filter(|z| held(z)).map(|&z| Root::from(z)).collect()
+            beta_zeros
+                .iter()
+                .filter(|z| held(z))
+                .map(|&z| Root::from(z))
+                .collect()
         } else {
             Vec::new()
         },
         beta_start: if beta.is_some() {
-            beta_zeros.iter().filter(|z| !held(z)).map(|z| -z.re).collect()
+            beta_zeros
+                .iter()
+                .filter(|z| !held(z))
+                .map(|z| -z.re)
+                .collect()
         } else {
             Vec::new()
         },
@@ -544,7 +633,13 @@ pub fn overlay_lateral(targets: &LateralTargets, fit: &LateralFit) -> Vec<[Vec<f
         t.sign = Complex::new(k.signum(), 0.0);
     }
     let mut r = Vec::new();
-    residuals(&work, fit.phase_weight, &full, q.one_over_t_beta.len(), &mut r);
+    residuals(
+        &work,
+        fit.phase_weight,
+        &full,
+        q.one_over_t_beta.len(),
+        &mut r,
+    );
     let sk = fit.phase_weight.sqrt();
     let mut row = 0;
     work.iter()
@@ -573,10 +668,22 @@ mod tests {
             input: "aileron".into(),
             output: "p".into(),
             freq: freq.clone(),
-            high: freq.iter().map(|&w: &f64| Complex::from_polar(1.0 / (1.0 + w), -0.3 * w - 0.2)).collect(),
+            high: freq
+                .iter()
+                .map(|&w: &f64| Complex::from_polar(1.0 / (1.0 + w), -0.3 * w - 0.2))
+                .collect(),
             high_db: vec![0.0; 5],
             high_deg: vec![0.0; 5],
-            fixed: freq.iter().map(|&w| if zeros { Complex::new(1.0, 0.1 * w) } else { Complex::new(0.0, w) }).collect(),
+            fixed: freq
+                .iter()
+                .map(|&w| {
+                    if zeros {
+                        Complex::new(1.0, 0.1 * w)
+                    } else {
+                        Complex::new(0.0, w)
+                    }
+                })
+                .collect(),
             sign: Complex::new(-1.0, 0.0),
             starts: Vec::new(),
             fixed_poles: Vec::new(),
@@ -588,7 +695,9 @@ mod tests {
     #[test]
     fn the_lateral_jacobian_matches_central_differences() {
         let targets = [response(false), response(true)];
-        let p: P = [3.7, 0.1, 1.8, 0.02, 25.0, 4.4, 0.12, 0.05, -30.0, 0.03, -22.0, 3.7, 0.25];
+        let p: P = [
+            3.7, 0.1, 1.8, 0.02, 25.0, 4.4, 0.12, 0.05, -30.0, 0.03, -22.0, 3.7, 0.25,
+        ];
         let free: Vec<usize> = (0..N).collect();
         let m = 4 * 5;
         let mut jac = DMatrix::<f64>::zeros(m, N);
