@@ -323,9 +323,7 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
         let mut p: P = [
             st[0], st[1], st[2], st[3], 0.0, st[4], st[5], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         ];
-        for i in 0..nb {
-            p[10 + i] = targets.beta_start[i];
-        }
+        p[10..10 + nb].copy_from_slice(&targets.beta_start[..nb]);
         init_gain_delay(&mut work, k, &mut p, nb);
         let full = |x: &[f64]| {
             let mut f = p;
