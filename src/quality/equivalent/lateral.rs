@@ -21,11 +21,10 @@
 use nalgebra::{Complex, DMatrix};
 use serde::Serialize;
 
+pub use super::lateral_setup::{LateralTargets, lateral_functions, lateral_targets};
 use super::setup::Response;
 use super::{LoesError, MISMATCH_GOOD, Options, Sensitivity, Stop, lm, wrap_deg};
 use crate::modes::Root;
-use crate::state_space::StateSpace;
-use crate::transfer::{self, OutputContext, TransferFunction, freq};
 
 const N: usize = 13;
 type P = [f64; N];
@@ -47,19 +46,6 @@ const NAMES: [&str; N] = [
     "one_over_t_beta2",
     "one_over_t_beta3",
 ];
-
-/// The high-order responses of a lateral fit and where to start.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LateralTargets {
-    /// p/δ_a, then β/δ_r when fitted (`fixed` holds s, resp. Π(s − z_β) at each jω).
-    pub responses: Vec<Response>,
-    /// Starts (ω_d, ζ_d, 1/T_R, 1/T_S, ω_φ, ζ_φ).
-    pub starts: Vec<[f64; 6]>,
-    /// The β numerator's zeros held at the airframe's (beyond the band, or complex).
-    pub beta_zeros: Vec<Root>,
-    /// Starting values of the fitted 1/T_βi (the airframe's real zeros, negated).
-    pub beta_start: Vec<f64>,
-}
 
 /// The fitted lateral-directional parameters.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -429,180 +415,6 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
     } else {
         Err(LoesError::LateralNotConverged { fit: Box::new(fit) })
     }
-}
-
-/// p/δ_a (from `aileron`) and, with `rudder`, β/δ_r of a model (time in s).
-pub fn lateral_functions(
-    ss: &StateSpace,
-    aileron: &str,
-    rudder: Option<&str>,
-    ctx: &OutputContext,
-) -> Result<(TransferFunction, Option<TransferFunction>), LoesError> {
-    if ss.time_unit != "s" {
-        return Err(LoesError::Invalid(format!(
-            "the {} model's time is in {}: an equivalent system needs a dimensional model",
-            ss.name, ss.time_unit
-        )));
-    }
-    let one = |input: &str, output: &str| -> Result<TransferFunction, LoesError> {
-        let j = transfer::select_inputs(ss, &[input.to_string()])?[0];
-        let o = transfer::output(ss, output, ctx)?;
-        let set = transfer::transfer_functions(ss, &[j], &[o], &transfer::Options::default())?;
-        let f = set.functions.into_iter().next().expect("one function");
-        match &f.identically_zero {
-            Some(why) => Err(LoesError::NoPath {
-                input: input.into(),
-                output: output.into(),
-                why: why.clone(),
-            }),
-            None => Ok(f),
-        }
-    };
-    let p = one(aileron, "p")?;
-    let beta = rudder.map(|r| one(r, "beta")).transpose()?;
-    Ok((p, beta))
-}
-
-/// The responses p/δ_a (and β/δ_r) on the grid of `opts`, the β zeros `beta_zeros` held,
-/// and the starts from the poles of p/δ_a.
-pub fn lateral_targets(
-    p: &TransferFunction,
-    beta: Option<&TransferFunction>,
-    beta_zeros: &[Complex<f64>],
-    opts: &Options,
-) -> Result<LateralTargets, LoesError> {
-    let grid = freq::log_grid(opts.freq_min, opts.freq_max, opts.points)
-        .map_err(|e| LoesError::Band(format!("--frequencies/--points: {e}")))?;
-    let (wlo, whi) = (opts.freq_min, opts.freq_max);
-    let poles: Vec<Complex<f64>> = p
-        .poles
-        .iter()
-        .map(|r| r.complex())
-        .filter(|z| z.norm() > 0.0)
-        .collect();
-    let dutch: Vec<(f64, f64)> = poles
-        .iter()
-        .filter(|z| z.im > 0.0 && z.norm() >= wlo && z.norm() <= whi)
-        .map(|z| (z.norm(), (-z.re / z.norm()).clamp(-0.5, 5.0)))
-        .take(3)
-        .collect();
-    if dutch.is_empty() {
-        let mags: Vec<String> = poles
-            .iter()
-            .filter(|z| z.im > 0.0)
-            .map(|z| format!("{:.4}", z.norm()))
-            .collect();
-        return Err(LoesError::Band(format!(
-            "the frequency range {wlo}-{whi} rad/s holds no Dutch roll of p/{}: the model's \
-             oscillatory poles have |lambda| = {} rad/s; choose a range that contains the \
-             Dutch roll",
-            p.input.name,
-            if mags.is_empty() {
-                "none".to_string()
-            } else {
-                mags.join(", ")
-            }
-        )));
-    }
-    let mut reals: Vec<f64> = poles
-        .iter()
-        .filter(|z| z.im == 0.0)
-        .map(|z| -z.re)
-        .collect();
-    reals.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
-    let spiral = reals
-        .first()
-        .copied()
-        .unwrap_or(wlo / 10.0)
-        .clamp(-whi, whi);
-    let mut rolls: Vec<f64> = reals
-        .iter()
-        .skip(1)
-        .copied()
-        .filter(|a| *a > 0.0 && *a <= 10.0 * whi)
-        .take(3)
-        .collect();
-    if rolls.is_empty() {
-        rolls.push((wlo * whi).sqrt());
-    }
-    let zeros: Vec<Complex<f64>> = p
-        .zeros
-        .iter()
-        .map(|r| r.complex())
-        .filter(|z| z.im > 0.0)
-        .collect();
-    let mut starts = Vec::new();
-    for &(wd, zd) in &dutch {
-        let (wphi, zphi) = zeros
-            .iter()
-            .min_by(|a, b| (a.norm() - wd).abs().total_cmp(&(b.norm() - wd).abs()))
-            .map_or((wd, zd), |z| {
-                (z.norm(), (-z.re / z.norm()).clamp(-0.5, 5.0))
-            });
-        for &roll in &rolls {
-            starts.push([wd, zd, roll, spiral, wphi, zphi]);
-        }
-    }
-    starts.truncate(6);
-    // Held: complex, beyond the band, or past the three fitted factors.
-    let real_in_band: Vec<Complex<f64>> = beta_zeros
-        .iter()
-        .copied()
-        .filter(|z| z.im == 0.0 && z.norm() <= whi)
-        .take(3)
-        .collect();
-    let held = |z: &Complex<f64>| !real_in_band.contains(z);
-    let make =
-        |f: &TransferFunction, zeros: Option<&[Complex<f64>]>| -> Result<Response, LoesError> {
-            let bode = freq::bode(f, &grid)?;
-            let fixed = grid
-                .iter()
-                .map(|&w| {
-                    let s = Complex::new(0.0, w);
-                    zeros.map_or(s, |z| z.iter().filter(|z| held(z)).map(|z| s - z).product())
-                })
-                .collect();
-            Ok(Response {
-                is_q: false,
-                input: f.input.name.clone(),
-                output: f.output.name.clone(),
-                freq: grid.clone(),
-                high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
-                high_db: bode.mag_db,
-                high_deg: bode.phase_deg,
-                fixed,
-                sign: Complex::new(1.0, 0.0),
-                starts: Vec::new(),
-                fixed_poles: Vec::new(),
-                poles: f.poles.clone(),
-            })
-        };
-    let mut responses = vec![make(p, None)?];
-    if let Some(b) = beta {
-        responses.push(make(b, Some(beta_zeros))?);
-    }
-    Ok(LateralTargets {
-        responses,
-        starts,
-        beta_zeros: if beta.is_some() {
-            beta_zeros
-                .iter()
-                .filter(|z| held(z))
-                .map(|&z| Root::from(z))
-                .collect()
-        } else {
-            Vec::new()
-        },
-        beta_start: if beta.is_some() {
-            beta_zeros
-                .iter()
-                .filter(|z| !held(z))
-                .map(|z| -z.re)
-                .collect()
-        } else {
-            Vec::new()
-        },
-    })
 }
 
 /// The high-order and fitted Bode curves of each response (high dB, high deg, fit dB, fit

@@ -18,6 +18,7 @@
 //! band's centre), deterministic, with an iteration cap.
 
 pub mod lateral;
+pub mod lateral_setup;
 pub mod lm;
 pub mod setup;
 
