@@ -197,6 +197,14 @@ fn the_yaw_damped_a4_agrees_with_scipy() {
         roll.eigenvalue
     );
     assert!(p.one_over_t_r < 0.2);
+    // … and the fit says so.
+    assert!(
+        f.warnings
+            .iter()
+            .any(|w| w.contains("zeta_phi = 1.0123 >= 1") && w.contains("1/T_R = 0.1049")),
+        "{:?}",
+        f.warnings
+    );
 }
 
 #[test]

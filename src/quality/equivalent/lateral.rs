@@ -381,6 +381,16 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
             warnings.push(format!("{} ended on its bound ({x})", NAMES[j]));
         }
     }
+    // The classical φ numerator is a complex pair near the Dutch roll; real zeros can
+    // cancel the roll pole and hand the roll mode's place to a slow root.
+    if p[6] >= 1.0 {
+        warnings.push(format!(
+            "zeta_phi = {:.4} >= 1: the phi numerator has real zeros, not the classical complex \
+             pair, and may cancel the roll pole; 1/T_R = {:.4} may not be the roll mode \
+             (compare the high-order modes)",
+            p[6], p[2]
+        ));
+    }
     let fit = LateralFit {
         aileron: work[0].input.clone(),
         rudder: work.get(1).map(|t| t.input.clone()),
