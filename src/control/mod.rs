@@ -108,21 +108,40 @@ impl Law {
     }
 
     /// The first element of this law that would act outside the loops of the laws closed
-    /// before it (`earlier`, inner loops first): an actuator on an input they feed, or an
-    /// interconnect geared from one. Closed after them, it would filter or gear their
-    /// reference r, not the surface command inside their loops. Returns the kind
-    /// (`"actuator"` or `"interconnect"`) and the input.
+    /// before it (`earlier`, inner loops first): an actuator on an input they feed (or
+    /// actuate: two in series), or an interconnect geared from a command their feedback or
+    /// interconnects drive. Closed after them, it would filter or gear their reference r,
+    /// not the command inside their loops. (An interconnect from an input that an earlier
+    /// law only actuates is the same as one law with both: commands are geared before the
+    /// actuators.) Returns the kind (`"actuator"` or `"interconnect"`) and the input.
     pub fn outside_of<'a>(&'a self, earlier: &[Law]) -> Option<(&'static str, &'a str)> {
-        let fed = |name: &str| earlier.iter().any(|l| l.inputs().any(|i| i == name));
+        let commanded = |name: &str| {
+            earlier.iter().any(|l| {
+                l.feedback.iter().any(|f| f.input == name)
+                    || l.interconnects
+                        .iter()
+                        .any(|i| i.input == name || i.from == name)
+            })
+        };
+        let actuated = |name: &str| {
+            earlier
+                .iter()
+                .any(|l| l.actuators.iter().any(|a| a.input == name))
+        };
         let actuator = self
             .actuators
             .iter()
-            .map(|a| ("actuator", a.input.as_str()));
-        let interconnect = self
-            .interconnects
-            .iter()
-            .map(|i| ("interconnect", i.from.as_str()));
-        actuator.chain(interconnect).find(|(_, input)| fed(input))
+            .map(|a| a.input.as_str())
+            .find(|i| commanded(i) || actuated(i))
+            .map(|i| ("actuator", i));
+        let interconnect = || {
+            self.interconnects
+                .iter()
+                .map(|i| i.from.as_str())
+                .find(|i| commanded(i))
+                .map(|i| ("interconnect", i))
+        };
+        actuator.or_else(interconnect)
     }
 }
 

@@ -545,3 +545,46 @@ fn an_actuator_flag_is_inside_the_laws_it_is_given_with() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `--law ari --actuator aileron=0.05s` on the M2-F2: the actuator is closed first and the
+/// law's interconnect gears the aileron command before it, so the closed loop is that of one
+/// law holding the ARI paths and the actuator (commands geared, then actuated).
+#[test]
+fn an_actuator_flag_under_an_interconnect_law_is_the_single_law() {
+    let dir = std::env::temp_dir().join(format!("phugoid-ari-act-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("ari.toml");
+    std::fs::write(
+        &file,
+        "[control_law.ari_actuated]\nfeedback = [\"aileron = -0.240*p\"]\n\
+         interconnect = [\"rudder = -0.423*aileron\"]\n\
+         [control_law.ari_actuated.actuator.aileron]\ntime_constant = 0.05\n",
+    )
+    .unwrap();
+    let csv = |args: &[&str]| {
+        let mut all = vec!["modes", "aircraft/m2-f2.toml", "--format", "csv"];
+        all.extend_from_slice(args);
+        let (code, out, err) = run(&all);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let one = csv(&["--law", file.to_str().unwrap()]);
+    let two = csv(&["--law", "ari", "--actuator", "aileron=0.05s"]);
+    let numbers = |text: &str| -> Vec<f64> {
+        text.lines()
+            .skip(1)
+            .flat_map(|l| {
+                l.split(',')
+                    .filter_map(|c| c.parse::<f64>().ok())
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (a, b) = (numbers(&one), numbers(&two));
+    assert_eq!(a.len(), b.len());
+    assert!(a.len() > 20);
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() <= 1e-9 * (1.0 + y.abs()), "{x} {y}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
