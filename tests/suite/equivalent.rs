@@ -176,6 +176,44 @@ fn the_damped_a4_agrees_with_scipy() {
     );
 }
 
+/// The overlay draws the fit with the gain signs the fit chose: each fitted point's gain and
+/// phase differ from the high-order response's by that point's residual, which for this fit
+/// (M = 5.8 and 10.2) is a few dB and degrees — it drew q/δe's fit 180° away (K_θ < 0) with
+/// jumps at ±180° before the fix (found by looking at the figure, 2026-12-16).
+#[test]
+fn the_overlay_uses_the_fitted_gain_signs() {
+    let (ss, ctx) = a4_damped();
+    let opts = Options::default();
+    let t = equivalent::pitch_targets(&ss, "elevator", &ctx, true, &opts).unwrap();
+    let fit = equivalent::fit_pitch(&t, &opts).unwrap();
+    assert!(fit.parameters.k_theta < 0.0);
+    let curves = equivalent::overlay(&t, &fit);
+    assert_eq!(curves.len(), 2);
+    // Mean square of the differences is the mismatch (20/n Σ[ΔG² + k ΔΦ²]) per response.
+    for (c, m) in curves
+        .iter()
+        .zip([fit.mismatch_q, fit.mismatch_nz.unwrap()])
+    {
+        let n = c[0].len() as f64;
+        let cost: f64 = (0..c[0].len())
+            .map(|i| {
+                let (dg, dp) = (c[0][i] - c[2][i], c[1][i] - c[3][i]);
+                dg * dg + fit.phase_weight * dp * dp
+            })
+            .sum::<f64>()
+            * 20.0
+            / n;
+        assert!((cost - m).abs() <= 1e-9 * m, "{cost} against {m}");
+        let worst = (0..c[1].len())
+            .map(|i| (c[1][i] - c[3][i]).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 30.0,
+            "the fitted phase is {worst} deg from the high order's"
+        );
+    }
+}
+
 #[test]
 fn an_input_that_does_not_reach_q_is_named() {
     let (mut ss, ctx) = a4();

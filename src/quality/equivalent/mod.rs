@@ -497,8 +497,13 @@ pub fn overlay(targets: &[Response], fit: &PitchFit) -> Vec<[Vec<f64>; 4]> {
     targets
         .iter()
         .map(|t| {
+            // The gain signs the fit chose (the caller's targets carry the initial +1).
+            let mut t = t.clone();
+            if let Some(k) = if t.is_q { Some(p.k_theta) } else { p.k_n } {
+                t.sign = Complex::new(k.signum(), 0.0);
+            }
             let mut r = Vec::new();
-            residuals(std::slice::from_ref(t), fit.phase_weight, &full, &mut r);
+            residuals(std::slice::from_ref(&t), fit.phase_weight, &full, &mut r);
             let sk = fit.phase_weight.sqrt();
             let mut out: [Vec<f64>; 4] = Default::default();
             for i in 0..t.freq.len() {
