@@ -493,13 +493,14 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
                             LimitKind::PositionMin => "its minimum position",
                             LimitKind::Rate => "its rate limit",
                         };
+                        let per = if e.limit == LimitKind::Rate { "/s" } else { "" };
                         eprintln!(
-                            "note: t = {:.4} {}: {} {} {what} ({:.6})",
+                            "note: t = {:.4} {}: {} {} {what} ({:.6} deg{per})",
                             e.time,
                             ss.time_unit,
                             e.element,
                             if e.entered { "reaches" } else { "leaves" },
-                            e.value
+                            e.value.to_degrees()
                         );
                     }
                     saturation_events.extend(events);

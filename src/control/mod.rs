@@ -567,11 +567,13 @@ impl std::fmt::Display for Law {
             .collect();
         parts.extend(self.actuators.iter().map(|a| {
             let mut text = format!("{} actuator 1/({} s + 1)", a.input, a.time_constant);
+            // Limits are angles (rad inside, as parsed): shown in degrees, to 9 decimals.
+            let deg = |x: f64| (x.to_degrees() * 1e9).round() / 1e9;
             if let Some((lo, hi)) = a.limits.position {
-                text.push_str(&format!(", position {lo}..{hi}"));
+                text.push_str(&format!(", position {}..{} deg", deg(lo), deg(hi)));
             }
             if let Some(r) = a.limits.rate {
-                text.push_str(&format!(", rate ±{r}/s"));
+                text.push_str(&format!(", rate ±{} deg/s", deg(r)));
             }
             if a.limits.position.is_some() || a.limits.rate.is_some() {
                 text.push_str(" (limits applied by closed-loop time responses and simulate only)");

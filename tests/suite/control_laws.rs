@@ -426,7 +426,13 @@ fn closed_loop_step_with_actuator_limits_reports_each_saturation() {
         "{err}"
     );
     assert!(
-        err.contains("elevator_actuator reaches its minimum position"),
+        err.contains("elevator_actuator reaches its minimum position (-2.000000 deg)"),
+        "{err}"
+    );
+    // The limits in the degrees they were given in, not in radians.
+    assert!(err.contains("its rate limit (20.000000 deg/s)"), "{err}");
+    assert!(
+        err.contains("elevator actuator 1/(0.05 s + 1), position -2..2 deg, rate ±20 deg/s"),
         "{err}"
     );
     let value = |t: &str| -> f64 {
