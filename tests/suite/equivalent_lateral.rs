@@ -188,7 +188,8 @@ fn the_yaw_damped_a4_agrees_with_scipy() {
     }
     // The equivalent roll mode is not the closed loop's −2.50 root: with the washout the
     // fitted φ numerator (ζ_φ ≈ 1, zeros near −2.1 and −3.4) takes it, and scipy from the
-    // start at −2.50 lands on the same minimum.
+    // start at −2.50 lands on the same minimum (bounding ζ_φ ≤ 0.999 there moves 1/T_R only
+    // to 0.107; see docs/validation.md and the step-response test below).
     let a = modes::analyze(&ss).unwrap();
     let roll = a.modes.iter().find(|m| m.kind == ModeKind::Roll).unwrap();
     assert!(
@@ -201,10 +202,65 @@ fn the_yaw_damped_a4_agrees_with_scipy() {
     assert!(
         f.warnings
             .iter()
-            .any(|w| w.contains("zeta_phi = 1.0123 >= 1") && w.contains("1/T_R = 0.1049")),
+            .any(|w| w.contains("zeta_phi = 1.0123 >= 1") && w.contains("1/T_R = 0.1049 is")),
         "{:?}",
         f.warnings
     );
+}
+
+/// Why the yaw-damped A-4's equivalent τ_R is 9.5 s and not the −2.50 root's 0.40 s: with the
+/// 1 s washout the roll rate for a step of aileron does not settle after the roll mode but
+/// creeps up for ten seconds more (the slow closed-loop roots −0.096 and −0.050 carry it).
+/// `phugoid transfer --response step` against scipy (the loop closed in numpy as in
+/// tests/crosscheck/loes_lateral.py, the step by the matrix exponential of the augmented
+/// [A B; 0 0], 10 digits): p = 24.04929919 at 3 s and 43.68311197 at 12 s per rad of
+/// aileron, where the airframe alone gives 13.51077221 and 12.17496569. (The fitted
+/// equivalent system's own step, from its printed parameters in scipy, is 24.17 and 44.19:
+/// within 1.2 %; the same numerator with 1/T_R = 2.50 gives 2.7 and 2.0.)
+#[test]
+fn the_yaw_damped_roll_rate_creeps_as_the_equivalent_roll_mode_says() {
+    let step = |law: &[&str]| -> Vec<(f64, f64)> {
+        let mut args = vec!["transfer", "aircraft/a4-skyhawk.toml"];
+        args.extend_from_slice(law);
+        args.extend_from_slice(&[
+            "--input",
+            "aileron",
+            "--output",
+            "p",
+            "--response",
+            "step",
+            "--duration",
+            "12s",
+            "--dt",
+            "0.5s",
+            "--format",
+            "csv",
+        ]);
+        let (code, out, err) = crate::common::run(&args);
+        assert_eq!(code, 0, "{err}");
+        out.lines()
+            .skip(1)
+            .map(|l| {
+                let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+                (v[0], v[2])
+            })
+            .collect()
+    };
+    let at = |rows: &[(f64, f64)], t: f64| rows.iter().find(|r| (r.0 - t).abs() < 1e-9).unwrap().1;
+    let damped = step(&["--feedback", "rudder=-1*r*washout(1)"]);
+    let bare = step(&[]);
+    for (rows, t, scipy) in [
+        (&damped, 3.0, 24.04929919),
+        (&damped, 12.0, 43.68311197),
+        (&bare, 3.0, 13.51077221),
+        (&bare, 12.0, 12.17496569),
+    ] {
+        let ours = at(rows, t);
+        assert!(
+            (ours - scipy).abs() <= 1e-6 * scipy,
+            "p at {t} s: ours {ours}, scipy {scipy}"
+        );
+    }
 }
 
 #[test]

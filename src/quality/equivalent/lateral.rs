@@ -381,13 +381,15 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
             warnings.push(format!("{} ended on its bound ({x})", NAMES[j]));
         }
     }
-    // The classical φ numerator is a complex pair near the Dutch roll; real zeros can
-    // cancel the roll pole and hand the roll mode's place to a slow root.
+    // The classical φ numerator is a complex pair near the Dutch roll; real zeros mean the
+    // roll-rate response is not of the classical form, and 1/T_R need not be any high-order
+    // root (the yaw-damped A-4: p creeps up for 12 s and the fit's 1/T_R is that creep).
     if p[6] >= 1.0 {
         warnings.push(format!(
             "zeta_phi = {:.4} >= 1: the phi numerator has real zeros, not the classical complex \
-             pair, and may cancel the roll pole; 1/T_R = {:.4} may not be the roll mode \
-             (compare the high-order modes)",
+             pair, so the roll-rate response is not of the classical form; 1/T_R = {:.4} is the \
+             equivalent roll root, not necessarily a high-order one (compare the high-order \
+             modes and the step response of p)",
             p[6], p[2]
         ));
     }
