@@ -228,18 +228,32 @@ pub fn parameter_table(fit: &LateralFit, aileron_unit: &str, rudder_unit: &str) 
     let mut rows: Vec<(String, String, f64, bool)> = vec![
         ("wn_d".into(), "rad/s".into(), p.wn_d, false),
         ("zeta_d".into(), "1".into(), p.zeta_d, false),
-        ("one_over_t_r".into(), "1/s".into(), p.one_over_t_r, false),
-        ("one_over_t_s".into(), "1/s".into(), p.one_over_t_s, false),
-        (
-            "k_phi".into(),
-            format!("rad/s/{aileron_unit}"),
-            p.k_phi,
-            false,
-        ),
-        ("wn_phi".into(), "rad/s".into(), p.wn_phi, false),
-        ("zeta_phi".into(), "1".into(), p.zeta_phi, false),
-        ("tau_p_s".into(), "s".into(), p.tau_p_s, false),
     ];
+    let roll_spiral = [
+        ("one_over_t_r", "1/s", p.one_over_t_r),
+        ("one_over_t_s", "1/s", p.one_over_t_s),
+        ("wn_rs", "rad/s", p.wn_rs),
+        ("zeta_rs", "1", p.zeta_rs),
+    ];
+    for (name, unit, v) in roll_spiral {
+        if let Some(v) = v {
+            rows.push((name.into(), unit.into(), v, false));
+        }
+    }
+    rows.push((
+        "k_phi".into(),
+        format!("rad/s/{aileron_unit}"),
+        p.k_phi,
+        false,
+    ));
+    if let (Some(w), Some(z)) = (p.wn_phi, p.zeta_phi) {
+        rows.push(("wn_phi".into(), "rad/s".into(), w, false));
+        rows.push(("zeta_phi".into(), "1".into(), z, false));
+    }
+    for (i, a) in p.one_over_t_phi.iter().enumerate() {
+        rows.push((format!("one_over_t_phi{}", i + 1), "1/s".into(), *a, false));
+    }
+    rows.push(("tau_p_s".into(), "s".into(), p.tau_p_s, false));
     if let (Some(k), Some(tau)) = (p.k_beta, p.tau_beta_s) {
         rows.push(("k_beta".into(), format!("rad/{rudder_unit}"), k, false));
         rows.push(("tau_beta_s".into(), "s".into(), tau, false));

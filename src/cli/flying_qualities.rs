@@ -371,16 +371,20 @@ fn lateral_equivalent(
 }
 
 /// The roll, spiral and Dutch-roll roots and the roll delay of the lateral fit in place of
-/// the eigenvalue-based ones (MIL-F-8785C 3.1.12): λ_R = −1/T_R, λ_S = −1/T_S, no coupled
-/// roll–spiral pair; |φ/β| stays the eigenvector's.
+/// the eigenvalue-based ones (MIL-F-8785C 3.1.12): λ_R = −1/T_R, λ_S = −1/T_S, or the
+/// coupled roll–spiral pair (ω_RS, ζ_RS) and no separate roots; |φ/β| stays the
+/// eigenvector's.
 fn apply_lateral(data: &mut FlightData, fit: &quality::equivalent::LateralFit) {
     let p = &fit.parameters;
     data.dutch_roll = Ok(Some(quality::Oscillation {
         wn: p.wn_d,
         zeta: p.zeta_d,
     }));
-    data.roll_root = Ok(Some(-p.one_over_t_r));
-    data.spiral_root = Ok(Some(-p.one_over_t_s));
-    data.roll_spiral = Ok(None);
+    data.roll_root = Ok(p.one_over_t_r.map(|x| -x));
+    data.spiral_root = Ok(p.one_over_t_s.map(|x| -x));
+    data.roll_spiral = Ok(match (p.wn_rs, p.zeta_rs) {
+        (Some(wn), Some(zeta)) => Some(quality::Oscillation { wn, zeta }),
+        _ => None,
+    });
     data.roll_time_delay_s = Some(p.tau_p_s);
 }

@@ -95,13 +95,13 @@ fn the_bare_lateral_airframe_is_its_own_equivalent_system() {
     assert!((p.wn_d - wn).abs() <= 1e-6 * wn, "{} vs {wn}", p.wn_d);
     assert!((p.zeta_d - zeta).abs() <= 1e-6, "{} vs {zeta}", p.zeta_d);
     assert!(
-        (p.one_over_t_r + roll).abs() <= 1e-6 * roll.abs(),
-        "{} vs {roll}",
+        (p.one_over_t_r.unwrap() + roll).abs() <= 1e-6 * roll.abs(),
+        "{:?} vs {roll}",
         p.one_over_t_r
     );
     assert!(
-        (p.one_over_t_s + spiral).abs() <= 1e-6 * spiral.abs(),
-        "{} vs {spiral}",
+        (p.one_over_t_s.unwrap() + spiral).abs() <= 1e-6 * spiral.abs(),
+        "{:?} vs {spiral}",
         p.one_over_t_s
     );
     assert!(
@@ -134,8 +134,8 @@ fn an_aileron_actuator_comes_back_as_the_equivalent_roll_delay() {
         for (name, ours, eig) in [
             ("wn_d", p.wn_d, wn),
             ("zeta_d", p.zeta_d, zeta),
-            ("roll", -p.one_over_t_r, roll),
-            ("spiral", -p.one_over_t_s, spiral),
+            ("roll", -p.one_over_t_r.unwrap(), roll),
+            ("spiral", -p.one_over_t_s.unwrap(), spiral),
         ] {
             assert!(
                 (ours / eig - 1.0).abs() <= x / 2.0,
@@ -165,11 +165,11 @@ fn the_yaw_damped_a4_agrees_with_scipy() {
     let scipy = [
         ("wn_d", p.wn_d, 3.871194634),
         ("zeta_d", p.zeta_d, 0.2235424485),
-        ("one_over_t_r", p.one_over_t_r, 0.1048656335),
-        ("one_over_t_s", p.one_over_t_s, 0.04375316785),
+        ("one_over_t_r", p.one_over_t_r.unwrap(), 0.1048656335),
+        ("one_over_t_s", p.one_over_t_s.unwrap(), 0.04375316785),
         ("k_phi", p.k_phi, 18.00862339),
-        ("wn_phi", p.wn_phi, 2.692998857),
-        ("zeta_phi", p.zeta_phi, 1.012338121),
+        ("wn_phi", p.wn_phi.unwrap(), 2.692998857),
+        ("zeta_phi", p.zeta_phi.unwrap(), 1.012338121),
         ("tau_p_s", p.tau_p_s, 0.002571180616),
         ("k_beta", p.k_beta.unwrap(), 0.04784618045),
         ("tau_beta_s", p.tau_beta_s.unwrap(), 0.01037085838),
@@ -197,7 +197,7 @@ fn the_yaw_damped_a4_agrees_with_scipy() {
         "{:?}",
         roll.eigenvalue
     );
-    assert!(p.one_over_t_r < 0.2);
+    assert!(p.one_over_t_r.unwrap() < 0.2);
     // … and the fit says so.
     assert!(
         f.warnings
@@ -380,9 +380,97 @@ fn flying_qualities_of_the_yaw_damped_aircraft_use_the_lateral_fit() {
     let p = &f.parameters;
     assert!((measured("zeta_d") - p.zeta_d).abs() <= 1e-12);
     assert!((measured("wn_d") - p.wn_d).abs() <= 1e-12);
-    assert!((measured("tau_R") - 1.0 / p.one_over_t_r).abs() <= 1e-9);
+    assert!((measured("tau_R") - 1.0 / p.one_over_t_r.unwrap()).abs() <= 1e-9);
     assert!((measured("tau_e_roll") - p.tau_p_s).abs() <= 1e-12);
     assert_eq!(row("tau_e_roll")[8], "1");
     let bare = fq(&[]);
     assert!(!bare.contains("tau_e_roll"), "{bare}");
+}
+
+/// The M2-F2's lateral model (eq. 12.35, degrees), its law `NAME` closed, and its context.
+fn m2f2(law: Option<&str>) -> (StateSpace, OutputContext, Vec<Complex<f64>>) {
+    let m2 = phugoid::aircraft::load(&repo_path("aircraft/m2-f2.toml")).unwrap();
+    let prepared = prepare_models(&m2, &ModelOptions::default()).unwrap();
+    let ctx = transfer::output_context(&m2, m2.units, prepared.airspeed_m_s, None);
+    let open = prepared.models[0].clone();
+    let (_, beta) = lateral::lateral_functions(&open, "aileron", Some("rudder"), &ctx).unwrap();
+    let zeros = beta.unwrap().zeros.iter().map(|z| z.complex()).collect();
+    let ss = match law {
+        Some(name) => {
+            let laws = control::laws_in_file(&repo_path("aircraft/m2-f2.toml")).unwrap();
+            let law = &laws.iter().find(|l| l.name == name).unwrap().law;
+            control::close_loops(&[open], law, &ctx).unwrap()[0].clone()
+        }
+        None => open,
+    };
+    (ss, ctx, zeros)
+}
+
+fn fit_m2f2(law: Option<&str>) -> (equivalent::LateralFit, StateSpace) {
+    let (ss, ctx, zeros) = m2f2(law);
+    let (p, beta) = lateral::lateral_functions(&ss, "aileron", Some("rudder"), &ctx).unwrap();
+    let opts = Options::default();
+    let t = lateral::lateral_targets(&p, beta.as_ref(), &zeros, &opts).unwrap();
+    (equivalent::fit_lateral(&t, &opts).unwrap(), ss)
+}
+
+/// The bare M2-F2, whose roll and spiral have coalesced into the coupled roll–spiral
+/// oscillation −0.0559 ± j0.927 (Durham eq. 12.36), is its own equivalent system in the
+/// coupled form D = (s² + 2ζ_RS ω_RS s + ω_RS²)(s² + 2ζ_d ω_d s + ω_d²): the pairs come back
+/// as the eigenvalues to 1e-6 and the mismatch is nil. (With only the separate roll and
+/// spiral roots the best match was M = 280, its "Dutch roll" on the roll–spiral pair.)
+#[test]
+fn the_bare_m2f2_is_its_own_coupled_roll_spiral_equivalent_system() {
+    let (f, ss) = fit_m2f2(None);
+    let p = &f.parameters;
+    let a = modes::analyze(&ss).unwrap();
+    let get = |k: ModeKind| {
+        a.modes
+            .iter()
+            .find(|m| m.kind == k)
+            .unwrap()
+            .metrics
+            .clone()
+    };
+    let (dr, rs) = (get(ModeKind::DutchRoll), get(ModeKind::RollSpiral));
+    for (name, ours, eig) in [
+        ("wn_d", p.wn_d, dr.wn.unwrap()),
+        ("zeta_d", p.zeta_d, dr.zeta.unwrap()),
+        ("wn_rs", p.wn_rs.unwrap(), rs.wn.unwrap()),
+        ("zeta_rs", p.zeta_rs.unwrap(), rs.zeta.unwrap()),
+    ] {
+        assert!(
+            (ours - eig).abs() <= 1e-6 * eig,
+            "{name}: fit {ours}, eigenvalues {eig}"
+        );
+    }
+    // ζ_RS ω_RS = 0.0557 rad/s (the book's 0.0559 from its rounded roots).
+    let sigma = p.zeta_rs.unwrap() * p.wn_rs.unwrap();
+    assert!((sigma - 0.05571).abs() <= 5e-6, "{sigma}");
+    assert_eq!((p.one_over_t_r, p.one_over_t_s), (None, None));
+    assert!(f.mismatch <= 1e-9, "{}", f.mismatch);
+    assert!(f.stop.converged());
+}
+
+/// With the aileron–rudder interconnect and roll-rate feedback of §12.2.4 (the file's `ari`
+/// law) the roll–spiral pair splits into a spiral and a roll mode (Durham: −0.428, −2.47;
+/// Dutch roll −0.7 ± j2.56; the eigenvalues −0.4267, −2.478). The closed loop is still of
+/// fourth order, so the separate form matches it and returns its eigenvalues (1e-4), and
+/// the coupled form loses.
+#[test]
+fn the_m2f2_with_its_interconnect_gets_separate_roll_and_spiral_roots() {
+    let (f, ss) = fit_m2f2(Some("ari"));
+    let p = &f.parameters;
+    let a = modes::analyze(&ss).unwrap();
+    let root = |k: ModeKind| a.modes.iter().find(|m| m.kind == k).unwrap().eigenvalue;
+    let (roll, spiral) = (root(ModeKind::Roll).re, root(ModeKind::Spiral).re);
+    assert!((roll + 2.47).abs() <= 0.01 && (spiral + 0.428).abs() <= 0.0015);
+    let r = p.one_over_t_r.unwrap();
+    let s = p.one_over_t_s.unwrap();
+    assert!((r + roll).abs() <= 1e-4 * roll.abs(), "{r} vs {roll}");
+    assert!((s + spiral).abs() <= 1e-4 * spiral.abs(), "{s} vs {spiral}");
+    assert_eq!(p.wn_rs, None);
+    // Not nil: the β zero beyond the band is held at the airframe's −168.5, which the
+    // interconnect moves.
+    assert!(f.mismatch <= 1e-4, "{}", f.mismatch);
 }

@@ -6,6 +6,16 @@
 //! β/δ_r = K_β (s + 1/T_β1)(s + 1/T_β2)(s + 1/T_β3) e^(−τ_β s) / D(s),
 //! D(s) = (s + 1/T_S)(s + 1/T_R)(s² + 2ζ_d ω_d s + ω_d²),
 //!
+//! or, for an airplane whose roll and spiral roots have coalesced into the coupled
+//! roll–spiral oscillation of MIL-F-8785C 3.3.1.3 (the M2-F2, Durham eq. 12.36),
+//! D(s) = (s² + 2ζ_RS ω_RS s + ω_RS²)(s² + 2ζ_d ω_d s + ω_d²), the same two parameters
+//! read as ω_RS and ζ_RS. The coupled form is tried from every pair of oscillatory poles of
+//! p/δ_a in the band (the slower as the roll–spiral), the separate form always; the lower
+//! mismatch wins. Likewise the φ numerator s² + 2ζ_φ ω_φ s + ω_φ² is also tried as two
+//! real zeros (s + 1/T_φ1)(s + 1/T_φ2) of either sign when p/δ_a has two real zeros
+//! besides the origin (the bare M2-F2's −3.69 and the right-half-plane +2.87: ω_φ² < 0,
+//! which no (ω_φ, ζ_φ) reaches).
+//!
 //! (p/δ_a is s times the standard's φ/δ_a form; τ_p is its equivalent roll delay τ_ep),
 //! with the shared denominator (spiral 1/T_S, roll 1/T_R, Dutch roll ζ_d, ω_d), each response
 //! with its own gain and delay, on the mismatch of [`super`] summed over both.
@@ -29,8 +39,8 @@ use crate::modes::Root;
 const N: usize = 13;
 type P = [f64; N];
 
-/// Parameter layout: ω_d, ζ_d, 1/T_R, 1/T_S, K_φ dB, ω_φ, ζ_φ, τ_p, K_β dB, τ_β,
-/// 1/T_β1..3.
+/// Parameter layout: ω_d, ζ_d, 1/T_R, 1/T_S (ω_RS, ζ_RS in the coupled form), K_φ dB, ω_φ,
+/// ζ_φ, τ_p, K_β dB, τ_β, 1/T_β1..3.
 const NAMES: [&str; N] = [
     "wn_d",
     "zeta_d",
@@ -47,6 +57,46 @@ const NAMES: [&str; N] = [
     "one_over_t_beta3",
 ];
 
+/// The name of parameter `j` (the roll–spiral pair's in the coupled form).
+fn name(j: usize, shape: Shape) -> &'static str {
+    match j {
+        2 if shape.coupled => "wn_rs",
+        3 if shape.coupled => "zeta_rs",
+        5 if shape.phi_real => "one_over_t_phi1",
+        6 if shape.phi_real => "one_over_t_phi2",
+        _ => NAMES[j],
+    }
+}
+
+/// What the parameter vector means: the number of fitted β factors, the roll–spiral form
+/// and the φ numerator's (complex pair or two real zeros).
+#[derive(Debug, Clone, Copy)]
+struct Shape {
+    nb: usize,
+    coupled: bool,
+    phi_real: bool,
+}
+
+impl Shape {
+    /// The roll and spiral factor of D(s): (s + 1/T_R)(s + 1/T_S), or s² + 2ζ_RS ω_RS s + ω_RS².
+    fn roll_spiral(&self, p: &P, s: Complex<f64>) -> Complex<f64> {
+        if self.coupled {
+            s * s + 2.0 * p[3] * p[2] * s + p[2] * p[2]
+        } else {
+            (s + p[2]) * (s + p[3])
+        }
+    }
+
+    /// The φ numerator: s² + 2ζ_φ ω_φ s + ω_φ², or (s + 1/T_φ1)(s + 1/T_φ2).
+    fn phi(&self, p: &P, s: Complex<f64>) -> Complex<f64> {
+        if self.phi_real {
+            (s + p[5]) * (s + p[6])
+        } else {
+            s * s + 2.0 * p[6] * p[5] * s + p[5] * p[5]
+        }
+    }
+}
+
 /// The fitted lateral-directional parameters.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LateralParameters {
@@ -54,16 +104,23 @@ pub struct LateralParameters {
     pub wn_d: f64,
     /// ζ_d.
     pub zeta_d: f64,
-    /// 1/T_R (1/s); τ_R = T_R.
-    pub one_over_t_r: f64,
-    /// 1/T_S (1/s), negative for a divergent spiral.
-    pub one_over_t_s: f64,
+    /// 1/T_R (1/s); τ_R = T_R. `None` in the coupled roll–spiral form.
+    pub one_over_t_r: Option<f64>,
+    /// 1/T_S (1/s), negative for a divergent spiral. `None` in the coupled form.
+    pub one_over_t_s: Option<f64>,
+    /// ω_RS (rad/s) of the coupled roll–spiral oscillation, in that form.
+    pub wn_rs: Option<f64>,
+    /// ζ_RS of the coupled roll–spiral oscillation, in that form.
+    pub zeta_rs: Option<f64>,
     /// K_φ (p units per aileron unit, leading coefficient).
     pub k_phi: f64,
-    /// ω_φ (rad/s).
-    pub wn_phi: f64,
-    /// ζ_φ.
-    pub zeta_phi: f64,
+    /// ω_φ (rad/s); `None` when the φ numerator was fitted as two real zeros.
+    pub wn_phi: Option<f64>,
+    /// ζ_φ; `None` as ω_φ.
+    pub zeta_phi: Option<f64>,
+    /// The φ numerator's real factors 1/T_φ1, 1/T_φ2 (zeros at −1/T_φi; negative for a
+    /// right-half-plane zero), in that form; empty otherwise.
+    pub one_over_t_phi: Vec<f64>,
     /// τ_p = τ_ep, the equivalent roll delay (s).
     pub tau_p_s: f64,
     /// K_β (leading coefficient), when β was fitted.
@@ -79,17 +136,28 @@ pub struct LateralParameters {
 impl LateralParameters {
     /// One line: `wn_d = ..., zeta_d = ..., ...`.
     pub fn describe(&self) -> String {
+        let roll = match (self.wn_rs, self.zeta_rs) {
+            (Some(w), Some(z)) => format!("wn_rs = {w:.6} rad/s, zeta_rs = {z:.6}"),
+            _ => format!(
+                "1/T_R = {:.6} 1/s, 1/T_S = {:.6} 1/s",
+                self.one_over_t_r.unwrap_or(f64::NAN),
+                self.one_over_t_s.unwrap_or(f64::NAN)
+            ),
+        };
+        let phi = match (self.wn_phi, self.zeta_phi) {
+            (Some(w), Some(z)) => format!("wn_phi = {w:.6} rad/s, zeta_phi = {z:.6}"),
+            _ => {
+                let f: Vec<String> = self
+                    .one_over_t_phi
+                    .iter()
+                    .map(|a| format!("{a:.6}"))
+                    .collect();
+                format!("1/T_phi = {} 1/s", f.join(", "))
+            }
+        };
         let mut s = format!(
-            "wn_d = {:.6} rad/s, zeta_d = {:.6}, 1/T_R = {:.6} 1/s, 1/T_S = {:.6} 1/s, \
-             K_phi = {:.6}, wn_phi = {:.6} rad/s, zeta_phi = {:.6}, tau_p = {:.6} s",
-            self.wn_d,
-            self.zeta_d,
-            self.one_over_t_r,
-            self.one_over_t_s,
-            self.k_phi,
-            self.wn_phi,
-            self.zeta_phi,
-            self.tau_p_s
+            "wn_d = {:.6} rad/s, zeta_d = {:.6}, {roll}, K_phi = {:.6}, {phi}, tau_p = {:.6} s",
+            self.wn_d, self.zeta_d, self.k_phi, self.tau_p_s
         );
         if let (Some(k), Some(t)) = (self.k_beta, self.tau_beta_s) {
             s.push_str(&format!(", K_beta = {k:.6}, tau_beta = {t:.6} s"));
@@ -137,25 +205,25 @@ fn gain_delay_index(ti: usize) -> (usize, usize) {
 }
 
 /// The rational part of the fitted form of response `ti` at s, without the fixed factor.
-fn form(p: &P, s: Complex<f64>, ti: usize, nb: usize) -> Complex<f64> {
+fn form(p: &P, s: Complex<f64>, ti: usize, shape: Shape) -> Complex<f64> {
     let dd = s * s + 2.0 * p[1] * p[0] * s + p[0] * p[0];
-    let d = (s + p[2]) * (s + p[3]) * dd;
+    let d = shape.roll_spiral(p, s) * dd;
     if ti == 0 {
-        10f64.powf(p[4] / 20.0) * (s * s + 2.0 * p[6] * p[5] * s + p[5] * p[5]) / d
+        10f64.powf(p[4] / 20.0) * shape.phi(p, s) / d
     } else {
-        let n: Complex<f64> = (0..nb).map(|i| s + p[10 + i]).product();
+        let n: Complex<f64> = (0..shape.nb).map(|i| s + p[10 + i]).product();
         10f64.powf(p[8] / 20.0) * n / d
     }
 }
 
 /// Residuals (ΔG_dB, √k ΔΦ_deg) of each response at each frequency.
-fn residuals(targets: &[Response], k: f64, p: &P, nb: usize, out: &mut Vec<f64>) {
+fn residuals(targets: &[Response], k: f64, p: &P, shape: Shape, out: &mut Vec<f64>) {
     out.clear();
     let sk = k.sqrt();
     for (ti, t) in targets.iter().enumerate() {
         let tau = p[gain_delay_index(ti).1];
         for (i, &w) in t.freq.iter().enumerate() {
-            let l = form(p, Complex::new(0.0, w), ti, nb) * t.fixed[i] * t.sign;
+            let l = form(p, Complex::new(0.0, w), ti, shape) * t.fixed[i] * t.sign;
             let ratio = t.high[i] / l;
             out.push(20.0 * ratio.norm().log10());
             out.push(sk * wrap_deg((ratio.arg() + w * tau).to_degrees()));
@@ -164,10 +232,18 @@ fn residuals(targets: &[Response], k: f64, p: &P, nb: usize, out: &mut Vec<f64>)
 }
 
 /// ∂r/∂p of [`residuals`] for `free`, analytically (as the pitch Jacobian): ∂r = −∂ ln L
-/// with ∂ ln L/∂ω_d = −(2ζ_d s + 2ω_d)/D_d, ∂/∂ζ_d = −2ω_d s/D_d, ∂/∂(1/T) = −1/(s + 1/T),
+/// with ∂ ln L/∂ω_d = −(2ζ_d s + 2ω_d)/D_d, ∂/∂ζ_d = −2ω_d s/D_d, ∂/∂(1/T) = −1/(s + 1/T)
+/// (∂/∂ω_RS, ∂/∂ζ_RS as for the Dutch roll in the coupled form),
 /// ∂/∂ω_φ = (2ζ_φ s + 2ω_φ)/N_φ, ∂/∂ζ_φ = 2ω_φ s/N_φ, ∂/∂(1/T_β) = 1/(s + 1/T_β),
 /// ∂/∂K_dB = ln 10/20; ∂ΔΦ/∂τ = ω.
-fn jacobian(targets: &[Response], k: f64, p: &P, free: &[usize], out: &mut DMatrix<f64>) {
+fn jacobian(
+    targets: &[Response],
+    k: f64,
+    p: &P,
+    shape: Shape,
+    free: &[usize],
+    out: &mut DMatrix<f64>,
+) {
     let sk = k.sqrt();
     let g = 20.0 / std::f64::consts::LN_10;
     let deg = 180.0 / std::f64::consts::PI;
@@ -177,12 +253,16 @@ fn jacobian(targets: &[Response], k: f64, p: &P, free: &[usize], out: &mut DMatr
         for &w in &t.freq {
             let s = Complex::new(0.0, w);
             let dd = s * s + 2.0 * p[1] * p[0] * s + p[0] * p[0];
-            let nphi = s * s + 2.0 * p[6] * p[5] * s + p[5] * p[5];
+            let nphi = shape.phi(p, s);
+            let rs = shape.roll_spiral(p, s);
             for (c, &j) in free.iter().enumerate() {
                 let dl: Complex<f64> = match j {
                     0 => -(2.0 * p[1] * s + 2.0 * p[0]) / dd,
                     1 => -(2.0 * p[0] * s) / dd,
+                    2 if shape.coupled => -(2.0 * p[3] * s + 2.0 * p[2]) / rs,
+                    3 if shape.coupled => -(2.0 * p[2] * s) / rs,
                     2 | 3 => -1.0 / (s + p[j]),
+                    5 | 6 if ti == 0 && shape.phi_real => 1.0 / (s + p[j]),
                     5 if ti == 0 => (2.0 * p[6] * s + 2.0 * p[5]) / nphi,
                     6 if ti == 0 => 2.0 * p[5] * s / nphi,
                     10..=12 if ti == 1 => 1.0 / (s + p[j]),
@@ -202,11 +282,11 @@ fn jacobian(targets: &[Response], k: f64, p: &P, free: &[usize], out: &mut DMatr
 }
 
 /// Mismatch (20/n) Σ r² of each response.
-fn mismatches(targets: &[Response], k: f64, p: &P, nb: usize) -> Vec<f64> {
+fn mismatches(targets: &[Response], k: f64, p: &P, shape: Shape) -> Vec<f64> {
     let mut r = Vec::new();
     let mut out = Vec::new();
     for ti in 0..targets.len() {
-        residuals(&targets[..=ti], k, p, nb, &mut r);
+        residuals(&targets[..=ti], k, p, shape, &mut r);
         let n = targets[ti].freq.len();
         let own = &r[r.len() - 2 * n..];
         out.push(20.0 / n as f64 * own.iter().map(|x| x * x).sum::<f64>());
@@ -216,7 +296,7 @@ fn mismatches(targets: &[Response], k: f64, p: &P, nb: usize) -> Vec<f64> {
 
 /// Each response's gain sign, dB gain and delay at their linear least-squares values for
 /// the denominator and φ numerator of `p` (ΔG is linear in the dB gain, ΔΦ in τ).
-fn init_gain_delay(targets: &mut [Response], k: f64, p: &mut P, nb: usize) {
+fn init_gain_delay(targets: &mut [Response], k: f64, p: &mut P, shape: Shape) {
     let sk = k.sqrt();
     for ti in 0..targets.len() {
         let (kj, tj) = gain_delay_index(ti);
@@ -230,7 +310,7 @@ fn init_gain_delay(targets: &mut [Response], k: f64, p: &mut P, nb: usize) {
             let t = &targets[..=ti];
             let n = targets[ti].freq.len();
             let own = |r: &Vec<f64>| r[r.len() - 2 * n..].to_vec();
-            residuals(t, k, &x, nb, &mut r);
+            residuals(t, k, &x, shape, &mut r);
             let o = own(&r);
             let gain_db = (0..n).map(|i| o[2 * i]).sum::<f64>() / n as f64;
             let w = &targets[ti].freq;
@@ -240,7 +320,7 @@ fn init_gain_delay(targets: &mut [Response], k: f64, p: &mut P, nb: usize) {
             let den: f64 = w.iter().map(|w| w * w).sum();
             x[kj] = gain_db;
             x[tj] = (-num / den).clamp(0.0, 1.0);
-            residuals(t, k, &x, nb, &mut r);
+            residuals(t, k, &x, shape, &mut r);
             let cost: f64 = own(&r).iter().map(|v| v * v).sum();
             if cost < best.0 {
                 best = (cost, sign, x[kj], x[tj]);
@@ -302,15 +382,50 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
         1.0, 0.1, 0.1, 0.01, 1.0, 1.0, 0.1, 0.01, 1.0, 0.01, 0.1, 0.1, 0.1,
     ];
     let pick = |v: &P| free.iter().map(|&j| v[j]).collect::<Vec<f64>>();
-    let (lower, upper, typical) = (pick(&lower_all), pick(&upper_all), pick(&typical_all));
+    // The coupled form: ω_RS like ω_d, ζ_RS up to 1 (beyond, the separate form's two roots);
+    // real φ zeros of either sign, as the β factors.
+    let bounds = |shape: Shape| -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let (mut lo, mut hi, mut ty) = (lower_all, upper_all, typical_all);
+        if shape.coupled {
+            (lo[2], hi[2], ty[2]) = (wlo / 10.0, whi * 10.0, 1.0);
+            (lo[3], hi[3], ty[3]) = (-0.9, 1.0, 0.1);
+        }
+        if shape.phi_real {
+            (lo[5], hi[5], ty[5]) = (-b, b, 1.0);
+            (lo[6], hi[6], ty[6]) = (-b, b, 1.0);
+        }
+        (pick(&lo), pick(&hi), pick(&ty))
+    };
     let mut work = targets.responses.clone();
-    let mut best: Option<(P, lm::Outcome, Vec<Complex<f64>>)> = None;
-    for st in &targets.starts {
+    let mut best: Option<(P, lm::Outcome, Vec<Complex<f64>>, Shape)> = None;
+    let starts = targets.starts.iter().map(|st| (st, false));
+    let coupled_starts = targets.coupled_starts.iter().map(|st| (st, true));
+    let phi_forms: &[bool] = if targets.phi_real_start.is_some() {
+        &[false, true]
+    } else {
+        &[false]
+    };
+    let runs = starts.chain(coupled_starts).flat_map(|(st, coupled)| {
+        phi_forms
+            .iter()
+            .map(move |&phi_real| (st, coupled, phi_real))
+    });
+    for (st, coupled, phi_real) in runs {
+        let shape = Shape {
+            nb,
+            coupled,
+            phi_real,
+        };
+        let (lower, upper, typical) = bounds(shape);
+        let (n1, n2) = match (phi_real, targets.phi_real_start) {
+            (true, Some([a, b])) => (a, b),
+            _ => (st[4], st[5]),
+        };
         let mut p: P = [
-            st[0], st[1], st[2], st[3], 0.0, st[4], st[5], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            st[0], st[1], st[2], st[3], 0.0, n1, n2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         ];
         p[10..10 + nb].copy_from_slice(&targets.beta_start[..nb]);
-        init_gain_delay(&mut work, k, &mut p, nb);
+        init_gain_delay(&mut work, k, &mut p, shape);
         let full = |x: &[f64]| {
             let mut f = p;
             for (u, &j) in free.iter().enumerate() {
@@ -319,8 +434,8 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
             f
         };
         let tg = &work;
-        let res = |x: &[f64], out: &mut Vec<f64>| residuals(tg, k, &full(x), nb, out);
-        let jac = |x: &[f64], out: &mut DMatrix<f64>| jacobian(tg, k, &full(x), &free, out);
+        let res = |x: &[f64], out: &mut Vec<f64>| residuals(tg, k, &full(x), shape, out);
+        let jac = |x: &[f64], out: &mut DMatrix<f64>| jacobian(tg, k, &full(x), shape, &free, out);
         let o = lm::minimize(
             res,
             Some(&jac),
@@ -331,15 +446,18 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
             opts.max_iterations,
         );
         let pf = full(&o.p);
-        if best.as_ref().is_none_or(|(_, b, _)| o.sum_sq < b.sum_sq) {
-            best = Some((pf, o, work.iter().map(|t| t.sign).collect()));
+        if best.as_ref().is_none_or(|(_, b, _, _)| o.sum_sq < b.sum_sq) {
+            best = Some((pf, o, work.iter().map(|t| t.sign).collect(), shape));
         }
     }
-    let (p, outcome, signs) = best.ok_or_else(|| LoesError::Band("no starting point".into()))?;
+    let (p, outcome, signs, shape) =
+        best.ok_or_else(|| LoesError::Band("no starting point".into()))?;
+    let (coupled, phi_real) = (shape.coupled, shape.phi_real);
+    let (lower, upper, _) = bounds(shape);
     for (t, s) in work.iter_mut().zip(signs) {
         t.sign = s;
     }
-    let ms = mismatches(&work, k, &p, nb);
+    let ms = mismatches(&work, k, &p, shape);
     let total: f64 = ms.iter().sum();
     let value = |j: usize| -> f64 {
         match j {
@@ -358,10 +476,10 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
                 } else {
                     p[j] * f
                 };
-                mismatches(&work, k, &x, nb).iter().sum::<f64>() - total
+                mismatches(&work, k, &x, shape).iter().sum::<f64>() - total
             };
             Sensitivity {
-                parameter: NAMES[j],
+                parameter: name(j, shape),
                 value: value(j),
                 plus_10pct: at(1.1),
                 minus_10pct: at(0.9),
@@ -378,19 +496,41 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
     for (u, &j) in free.iter().enumerate() {
         let x = p[j];
         if (x <= lower[u] || x >= upper[u]) && !matches!(j, 7 | 9) {
-            warnings.push(format!("{} ended on its bound ({x})", NAMES[j]));
+            warnings.push(format!("{} ended on its bound ({x})", name(j, shape)));
         }
     }
     // The classical φ numerator is a complex pair near the Dutch roll; real zeros mean the
     // roll-rate response is not of the classical form, and 1/T_R need not be any high-order
     // root (the yaw-damped A-4: p creeps up for 12 s and the fit's 1/T_R is that creep).
-    if p[6] >= 1.0 {
+    if phi_real || p[6] >= 1.0 {
+        let roll = if coupled {
+            format!(
+                "the roll-spiral pair (wn_rs = {:.4}, zeta_rs = {:.4}) is the equivalent one",
+                p[2], p[3]
+            )
+        } else {
+            format!("1/T_R = {:.4} is the equivalent roll root", p[2])
+        };
+        let what = if phi_real {
+            let rhp = if p[5].min(p[6]) < 0.0 {
+                ", one in the right half-plane"
+            } else {
+                ""
+            };
+            format!(
+                "the phi numerator has real zeros (s = {:.4}, {:.4}{rhp})",
+                -p[5], -p[6]
+            )
+        } else {
+            format!(
+                "zeta_phi = {:.4} >= 1: the phi numerator has real zeros",
+                p[6]
+            )
+        };
         warnings.push(format!(
-            "zeta_phi = {:.4} >= 1: the phi numerator has real zeros, not the classical complex \
-             pair, so the roll-rate response is not of the classical form; 1/T_R = {:.4} is the \
-             equivalent roll root, not necessarily a high-order one (compare the high-order \
-             modes and the step response of p)",
-            p[6], p[2]
+            "{what}, not the classical complex pair, so the roll-rate response is not of the \
+             classical form; {roll}, not necessarily a high-order one (compare the high-order \
+             modes and the step response of p)"
         ));
     }
     let fit = LateralFit {
@@ -399,11 +539,18 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
         parameters: LateralParameters {
             wn_d: p[0],
             zeta_d: p[1],
-            one_over_t_r: p[2],
-            one_over_t_s: p[3],
+            one_over_t_r: (!coupled).then_some(p[2]),
+            one_over_t_s: (!coupled).then_some(p[3]),
+            wn_rs: coupled.then_some(p[2]),
+            zeta_rs: coupled.then_some(p[3]),
             k_phi: value(4),
-            wn_phi: p[5],
-            zeta_phi: p[6],
+            wn_phi: (!phi_real).then_some(p[5]),
+            zeta_phi: (!phi_real).then_some(p[6]),
+            one_over_t_phi: if phi_real {
+                vec![p[5], p[6]]
+            } else {
+                Vec::new()
+            },
             tau_p_s: p[7],
             k_beta: with_beta.then(|| value(8)),
             tau_beta_s: with_beta.then_some(p[9]),
@@ -416,7 +563,7 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
         sensitivities,
         stop: outcome.stop,
         iterations: outcome.iterations,
-        starts: targets.starts.len(),
+        starts: (targets.starts.len() + targets.coupled_starts.len()) * phi_forms.len(),
         freq: work[0].freq.clone(),
         phase_weight: k,
         high_order_poles: work[0].poles.clone(),
@@ -434,14 +581,23 @@ pub fn fit_lateral(targets: &LateralTargets, opts: &Options) -> Result<LateralFi
 pub fn overlay_lateral(targets: &LateralTargets, fit: &LateralFit) -> Vec<[Vec<f64>; 4]> {
     let q = &fit.parameters;
     let db = |k: f64| 20.0 * k.abs().log10();
+    let shape = Shape {
+        nb: q.one_over_t_beta.len(),
+        coupled: q.wn_rs.is_some(),
+        phi_real: q.wn_phi.is_none(),
+    };
     let full: P = [
         q.wn_d,
         q.zeta_d,
-        q.one_over_t_r,
-        q.one_over_t_s,
+        q.one_over_t_r.or(q.wn_rs).unwrap_or(0.0),
+        q.one_over_t_s.or(q.zeta_rs).unwrap_or(0.0),
         db(q.k_phi),
-        q.wn_phi,
-        q.zeta_phi,
+        q.wn_phi
+            .or(q.one_over_t_phi.first().copied())
+            .unwrap_or(0.0),
+        q.zeta_phi
+            .or(q.one_over_t_phi.get(1).copied())
+            .unwrap_or(0.0),
         q.tau_p_s,
         q.k_beta.map_or(0.0, db),
         q.tau_beta_s.unwrap_or(0.0),
@@ -455,13 +611,7 @@ pub fn overlay_lateral(targets: &LateralTargets, fit: &LateralFit) -> Vec<[Vec<f
         t.sign = Complex::new(k.signum(), 0.0);
     }
     let mut r = Vec::new();
-    residuals(
-        &work,
-        fit.phase_weight,
-        &full,
-        q.one_over_t_beta.len(),
-        &mut r,
-    );
+    residuals(&work, fit.phase_weight, &full, shape, &mut r);
     let sk = fit.phase_weight.sqrt();
     let mut row = 0;
     work.iter()
@@ -513,34 +663,55 @@ mod tests {
         }
     }
 
-    /// The analytic Jacobian is the derivative of the residuals (central differences).
+    /// The analytic Jacobian is the derivative of the residuals (central differences), in
+    /// both roll–spiral forms.
     #[test]
     fn the_lateral_jacobian_matches_central_differences() {
         let targets = [response(false), response(true)];
-        let p: P = [
-            3.7, 0.1, 1.8, 0.02, 25.0, 4.4, 0.12, 0.05, -30.0, 0.03, -22.0, 3.7, 0.25,
-        ];
-        let free: Vec<usize> = (0..N).collect();
-        let m = 4 * 5;
-        let mut jac = DMatrix::<f64>::zeros(m, N);
-        jacobian(&targets, super::super::PHASE_WEIGHT, &p, &free, &mut jac);
-        let (mut rp, mut rm) = (Vec::new(), Vec::new());
-        let scale = jac.amax();
-        for j in 0..N {
-            let h = 1e-6 * p[j].abs().max(1e-3);
-            let (mut a, mut b) = (p, p);
-            a[j] += h;
-            b[j] -= h;
-            residuals(&targets, super::super::PHASE_WEIGHT, &a, 3, &mut rp);
-            residuals(&targets, super::super::PHASE_WEIGHT, &b, 3, &mut rm);
-            for i in 0..m {
-                let fd = (rp[i] - rm[i]) / (2.0 * h);
-                assert!(
-                    (fd - jac[(i, j)]).abs() <= 1e-6 * scale,
-                    "row {i}, {}: analytic {}, differences {fd}",
-                    NAMES[j],
-                    jac[(i, j)]
-                );
+        for (coupled, phi_real) in [(false, false), (true, false), (false, true)] {
+            let shape = Shape {
+                nb: 3,
+                coupled,
+                phi_real,
+            };
+            let p: P = [
+                3.7,
+                0.1,
+                1.8,
+                if coupled { 0.3 } else { 0.02 },
+                25.0,
+                4.4,
+                0.12,
+                0.05,
+                -30.0,
+                0.03,
+                -22.0,
+                3.7,
+                0.25,
+            ];
+            let free: Vec<usize> = (0..N).collect();
+            let m = 4 * 5;
+            let mut jac = DMatrix::<f64>::zeros(m, N);
+            let k = super::super::PHASE_WEIGHT;
+            jacobian(&targets, k, &p, shape, &free, &mut jac);
+            let (mut rp, mut rm) = (Vec::new(), Vec::new());
+            let scale = jac.amax();
+            for j in 0..N {
+                let h = 1e-6 * p[j].abs().max(1e-3);
+                let (mut a, mut b) = (p, p);
+                a[j] += h;
+                b[j] -= h;
+                residuals(&targets, k, &a, shape, &mut rp);
+                residuals(&targets, k, &b, shape, &mut rm);
+                for i in 0..m {
+                    let fd = (rp[i] - rm[i]) / (2.0 * h);
+                    assert!(
+                        (fd - jac[(i, j)]).abs() <= 1e-6 * scale,
+                        "{shape:?}, row {i}, {}: analytic {}, differences {fd}",
+                        name(j, shape),
+                        jac[(i, j)]
+                    );
+                }
             }
         }
     }

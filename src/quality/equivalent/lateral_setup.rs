@@ -17,6 +17,12 @@ pub struct LateralTargets {
     pub responses: Vec<Response>,
     /// Starts (ω_d, ζ_d, 1/T_R, 1/T_S, ω_φ, ζ_φ).
     pub starts: Vec<[f64; 6]>,
+    /// Starts of the coupled roll–spiral form (ω_d, ζ_d, ω_RS, ζ_RS, ω_φ, ζ_φ): each
+    /// oscillatory pair in the band as the Dutch roll with each slower one as the roll–spiral.
+    pub coupled_starts: Vec<[f64; 6]>,
+    /// Start of the φ numerator as two real factors (1/T_φ1, 1/T_φ2): the two real zeros of
+    /// p/δ_a besides the origin nearest the Dutch roll in magnitude, when it has two.
+    pub phi_real_start: Option<[f64; 2]>,
     /// The β numerator's zeros held at the airframe's (beyond the band, or complex).
     pub beta_zeros: Vec<Root>,
     /// Starting values of the fitted 1/T_βi (the airframe's real zeros, negated).
@@ -124,6 +130,7 @@ pub fn lateral_targets(
         .filter(|z| z.im > 0.0)
         .collect();
     let mut starts = Vec::new();
+    let mut coupled_starts = Vec::new();
     for &(wd, zd) in &dutch {
         let (wphi, zphi) = zeros
             .iter()
@@ -134,8 +141,22 @@ pub fn lateral_targets(
         for &roll in &rolls {
             starts.push([wd, zd, roll, spiral, wphi, zphi]);
         }
+        for &(wrs, zrs) in dutch.iter().filter(|(w, _)| *w < wd) {
+            coupled_starts.push([wd, zd, wrs, zrs.min(0.99), wphi, zphi]);
+        }
     }
     starts.truncate(6);
+    coupled_starts.truncate(3);
+    let wd0 = dutch[0].0;
+    let mut real_zeros: Vec<f64> = p
+        .zeros
+        .iter()
+        .map(|r| r.complex())
+        .filter(|z| z.im == 0.0 && z.re != 0.0)
+        .map(|z| -z.re)
+        .collect();
+    real_zeros.sort_by(|a, b| (a.abs() - wd0).abs().total_cmp(&(b.abs() - wd0).abs()));
+    let phi_real_start = (real_zeros.len() >= 2).then(|| [real_zeros[0], real_zeros[1]]);
     // Held: complex, beyond the band, or past the three fitted factors.
     let real_in_band: Vec<Complex<f64>> = beta_zeros
         .iter()
@@ -176,6 +197,8 @@ pub fn lateral_targets(
     Ok(LateralTargets {
         responses,
         starts,
+        coupled_starts,
+        phi_real_start,
         beta_zeros: if beta.is_some() {
             beta_zeros
                 .iter()
