@@ -109,11 +109,16 @@ fn figure(aircraft: &str, fit: &LateralFit, targets: &LateralTargets) -> Result<
     .map_err(Failure::of)
 }
 
-fn unit_of(ss: &StateSpace, input: &str) -> String {
-    ss.inputs
+/// The unit of signal `name` among `signals`, or `default`.
+fn unit_of<'a>(
+    signals: &'a [phugoid::state_space::Signal],
+    name: &str,
+    default: &'a str,
+) -> &'a str {
+    signals
         .iter()
-        .find(|s| s.name == input)
-        .map_or("1".to_string(), |s| s.unit.clone())
+        .find(|s| s.name == name)
+        .map_or(default, |s| s.unit.as_str())
 }
 
 /// `equivalent-system --fit p` or `--fit p,beta`.
@@ -144,11 +149,7 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
         let svg = figure(&aircraft.name, &fit, &targets)?;
         super::output::write_file(path, svg.as_bytes(), true)?;
     }
-    let table = parameter_table(
-        &fit,
-        &unit_of(ss, aileron),
-        &unit_of(ss, &args.rudder_input),
-    );
+    let table = parameter_table(&fit, ss);
     Ok(match args.model.format {
         Format::Table => {
             let mut t = table;
@@ -211,8 +212,13 @@ pub fn summary(fit: &LateralFit) -> String {
     s
 }
 
-/// One row per parameter (as the pitch table), the held β factors, then the mismatches.
-pub fn parameter_table(fit: &LateralFit, aileron_unit: &str, rudder_unit: &str) -> DataTable {
+/// One row per parameter (as the pitch table), the held β factors, then the mismatches; the
+/// gains in the units of `ss`'s p, β and inputs (rad/s per deg for the M2-F2's degrees).
+pub fn parameter_table(fit: &LateralFit, ss: &StateSpace) -> DataTable {
+    let aileron_unit = unit_of(&ss.inputs, &fit.aileron, "1");
+    let rudder_unit = unit_of(&ss.inputs, fit.rudder.as_deref().unwrap_or(""), "1");
+    let p_unit = unit_of(&ss.states, "p", "rad/s");
+    let beta_unit = unit_of(&ss.states, "beta", "rad");
     let mut t = DataTable::new(
         "",
         &[
@@ -242,7 +248,7 @@ pub fn parameter_table(fit: &LateralFit, aileron_unit: &str, rudder_unit: &str) 
     }
     rows.push((
         "k_phi".into(),
-        format!("rad/s/{aileron_unit}"),
+        format!("{p_unit}/{aileron_unit}"),
         p.k_phi,
         false,
     ));
@@ -255,7 +261,12 @@ pub fn parameter_table(fit: &LateralFit, aileron_unit: &str, rudder_unit: &str) 
     }
     rows.push(("tau_p_s".into(), "s".into(), p.tau_p_s, false));
     if let (Some(k), Some(tau)) = (p.k_beta, p.tau_beta_s) {
-        rows.push(("k_beta".into(), format!("rad/{rudder_unit}"), k, false));
+        rows.push((
+            "k_beta".into(),
+            format!("{beta_unit}/{rudder_unit}"),
+            k,
+            false,
+        ));
         rows.push(("tau_beta_s".into(), "s".into(), tau, false));
         for (i, a) in p.one_over_t_beta.iter().enumerate() {
             rows.push((format!("one_over_t_beta{}", i + 1), "1/s".into(), *a, false));

@@ -50,8 +50,10 @@ pub struct FlyingQualitiesArgs {
     #[command(flatten)]
     pub law: super::LawArgs,
     /// Apply the short-period and time-delay requirements to the low-order equivalent system
-    /// fitted to q/δ (MIL-F-8785C 3.1.12; `phugoid equivalent-system`) instead of the
-    /// eigenvalues; the default whenever a law is closed.
+    /// fitted to q/δ, and the lateral-directional ones to the system fitted to p and β
+    /// (MIL-F-8785C 3.1.12; `phugoid equivalent-system`), instead of the eigenvalues; the
+    /// default whenever a law changes that axis. A file without a pitch-rate state q (the
+    /// M2-F2's lateral model) gets the lateral fit only.
     #[arg(long)]
     pub equivalent_system: bool,
     /// The pilot's pitch input of the equivalent system.
@@ -148,8 +150,12 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
     };
     let evaluation = quality::evaluate(&aircraft, &prepared.models, &request);
     let (mut data, mut assessment) = (evaluation.data, evaluation.assessment);
+    let has_q = prepared
+        .models
+        .iter()
+        .any(|m| m.states.iter().any(|x| x.name == "q"));
     let mut loes = None;
-    if args.equivalent_system || augmented {
+    if (args.equivalent_system && has_q) || augmented {
         match equivalent(args, &aircraft, &prepared, airspeed_m_s) {
             Ok((fit, ss)) => {
                 apply_equivalent(&mut data, &fit, airspeed_m_s);
@@ -211,17 +217,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
                 tables.push(super::equivalent_system::high_order_table(ss)?);
             }
             if let Some((fit, ss)) = &lateral {
-                let unit = |name: &str| {
-                    ss.inputs
-                        .iter()
-                        .find(|s| s.name == name)
-                        .map_or("1", |s| s.unit.as_str())
-                };
-                let mut p = super::equivalent_lateral::parameter_table(
-                    fit,
-                    unit(&fit.aileron),
-                    unit(fit.rudder.as_deref().unwrap_or("")),
-                );
+                let mut p = super::equivalent_lateral::parameter_table(fit, ss);
                 p.title = format!(
                     "lateral-directional equivalent system of p/{}{} (the roll-mode, spiral, \
                      Dutch-roll and 3.5.3 roll rows use it)",

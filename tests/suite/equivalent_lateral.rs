@@ -424,14 +424,7 @@ fn the_bare_m2f2_is_its_own_coupled_roll_spiral_equivalent_system() {
     let (f, ss) = fit_m2f2(None);
     let p = &f.parameters;
     let a = modes::analyze(&ss).unwrap();
-    let get = |k: ModeKind| {
-        a.modes
-            .iter()
-            .find(|m| m.kind == k)
-            .unwrap()
-            .metrics
-            .clone()
-    };
+    let get = |k: ModeKind| a.modes.iter().find(|m| m.kind == k).unwrap().metrics;
     let (dr, rs) = (get(ModeKind::DutchRoll), get(ModeKind::RollSpiral));
     for (name, ours, eig) in [
         ("wn_d", p.wn_d, dr.wn.unwrap()),
@@ -473,4 +466,41 @@ fn the_m2f2_with_its_interconnect_gets_separate_roll_and_spiral_roots() {
     // Not nil: the β zero beyond the band is held at the airframe's −168.5, which the
     // interconnect moves.
     assert!(f.mismatch <= 1e-4, "{}", f.mismatch);
+}
+
+/// `flying-qualities --equivalent-system` on the M2-F2 (a lateral model only, no q): the
+/// pitch fit is skipped, the lateral fit is the coupled roll–spiral form, and 3.3.1.4 grades
+/// its ζ_RS ω_RS (0.05571 rad/s, the eigenvalues' to 1e-6: Level 4, below the 0.15 of Level 3,
+/// Durham §12.2.4), with the equivalent roll delay τ_ep (nil) in a 3.5.3 row.
+#[test]
+fn flying_qualities_of_the_m2f2_grade_the_fitted_roll_spiral_pair() {
+    use crate::common::run;
+    let (code, out, err) = run(&[
+        "flying-qualities",
+        "aircraft/m2-f2.toml",
+        "--class",
+        "IV",
+        "--phase",
+        "CO",
+        "--airspeed",
+        "300ft/s",
+        "--equivalent-system",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let row = |q: &str| -> Vec<String> {
+        let line = out
+            .lines()
+            .find(|l| l.split(',').nth(1) == Some(q))
+            .unwrap_or_else(|| panic!("no {q} row in\n{out}"));
+        line.split(',').map(str::to_string).collect()
+    };
+    let rs = row("zeta_RS_wn_RS");
+    let sigma: f64 = rs[3].parse().unwrap();
+    assert!((sigma - 0.0557144).abs() <= 1e-6, "{sigma}");
+    assert_eq!(rs[8], "4");
+    let delay: f64 = row("tau_e_roll")[3].parse().unwrap();
+    assert!(delay.abs() <= 1e-9, "{delay}");
+    assert!(row("tau_R")[3].is_empty());
 }
