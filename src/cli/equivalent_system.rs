@@ -182,12 +182,7 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
         let svg = figure(&aircraft.name, &fit, &targets)?;
         super::output::write_file(path, svg.as_bytes(), true)?;
     }
-    let input_unit = ss
-        .inputs
-        .iter()
-        .find(|s| s.name == args.input)
-        .map_or("1".to_string(), |s| s.unit.clone());
-    let table = parameter_table(&fit, &input_unit);
+    let table = parameter_table(&fit, ss);
     Ok(match args.model.format {
         Format::Table => {
             let mut t = table;
@@ -246,8 +241,16 @@ pub fn summary(fit: &PitchFit) -> String {
 }
 
 /// One row per parameter and mismatch: quantity, unit, value, fixed, and the mismatch
-/// rise for a ±10 % change.
-pub fn parameter_table(fit: &PitchFit, input_unit: &str) -> DataTable {
+/// rise for a ±10 % change; K_θ in the units of `ss`'s q and input.
+pub fn parameter_table(fit: &PitchFit, ss: &StateSpace) -> DataTable {
+    let unit = |signals: &[phugoid::state_space::Signal], name: &str, default: &str| {
+        signals
+            .iter()
+            .find(|s| s.name == name)
+            .map_or(default.to_string(), |s| s.unit.clone())
+    };
+    let input_unit = unit(&ss.inputs, &fit.input, "1");
+    let q_unit = unit(&ss.states, "q", "rad/s");
     let mut t = DataTable::new(
         "",
         &[
@@ -260,7 +263,7 @@ pub fn parameter_table(fit: &PitchFit, input_unit: &str) -> DataTable {
         ],
     );
     let p = &fit.parameters;
-    let k_theta_unit = format!("rad/s/{input_unit}");
+    let k_theta_unit = format!("{q_unit}/{input_unit}");
     let k_n_unit = format!("g/{input_unit}");
     let mut rows: Vec<(&str, String, f64, bool)> = vec![
         ("wn_sp", "rad/s".into(), p.wn_sp, false),

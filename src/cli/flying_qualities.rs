@@ -203,12 +203,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
             let overall = assessment.overall.map_or("none evaluated", Level::name);
             let mut tables = vec![t];
             if let Some((fit, ss)) = &loes {
-                let unit = ss
-                    .inputs
-                    .iter()
-                    .find(|s| s.name == fit.input)
-                    .map_or("1", |s| s.unit.as_str());
-                let mut p = super::equivalent_system::parameter_table(fit, unit);
+                let mut p = super::equivalent_system::parameter_table(fit, ss);
                 p.title = format!(
                     "low-order equivalent system of q/{} (the short-period and 3.5.3 rows use it)",
                     fit.input
