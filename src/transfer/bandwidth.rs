@@ -24,10 +24,9 @@
 use serde::Serialize;
 
 use super::freq::{check, log_grid, mag_phase};
-use super::margins::{bisect, frequency_scale, gain_candidates, paired, positive_real_roots};
+use super::margins::{bisect, gain_candidates, mirrored_polynomial, positive_real_roots};
 use super::margins::{phase_candidates, refine};
-use super::{TransferError, TransferFunction, poly};
-use crate::modes::Root;
+use super::{TransferError, TransferFunction};
 use crate::state_space::Signal;
 
 /// The bandwidth criterion's numbers for one response (frequencies in rad per time unit).
@@ -194,17 +193,9 @@ fn sorted(mut w: Vec<f64>) -> Vec<f64> {
 /// Π(s + p) = Σ cᵢ sⁱ (∝ n(s) d(−s), so ∠g = ∠K + ∠m(jω)), the positive real roots of
 /// Im e^(−jθ₀) m(jω) = Σ cᵢ sin(iπ/2 − θ₀) ωⁱ, in the frequency scaled as the margins' are.
 fn angle_candidates(f: &TransferFunction, theta: f64) -> Vec<f64> {
-    let scale = frequency_scale(f);
-    let roots: Vec<nalgebra::Complex<f64>> = f
-        .zeros
-        .iter()
-        .map(|z| z.complex() / scale)
-        .chain(f.poles.iter().map(|p| -p.complex() / scale))
-        .collect();
-    if !paired(&roots.iter().map(|&c| Root::from(c)).collect::<Vec<_>>()) {
+    let Some((scale, m)) = mirrored_polynomial(f) else {
         return Vec::new();
-    }
-    let m = poly::from_roots(1.0, &roots);
+    };
     let deg = m.len() - 1;
     let q: Vec<f64> = m
         .iter()
@@ -220,6 +211,7 @@ fn angle_candidates(f: &TransferFunction, theta: f64) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::modes::Root;
     use crate::state_space::{Signal, SignalKind};
 
     /// g = k/(s (s + 1)(s + 10)) as a [`TransferFunction`].

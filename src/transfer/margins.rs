@@ -267,9 +267,11 @@ pub(super) fn gain_candidates(f: &TransferFunction, k: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Candidate phase-crossover frequencies: ω > 0 with Im n(jω) d(−jω) = 0. With
-/// m(s) = Π(s − z) Π(s + p) (∝ n(s) d(−s)) = Σ cᵢ sⁱ, Im m(jω) = ω Σₖ (−1)ᵏ c₂ₖ₊₁ ω²ᵏ.
-pub(super) fn phase_candidates(f: &TransferFunction) -> Vec<f64> {
+/// M(s) = Π(s − z_i/c) Π(s + p_j/c), the zeros and the mirrored poles of `f` scaled by its
+/// frequency scale c, with c (descending coefficients): arg n(jω) d(−jω) = arg M(jω/c), so
+/// a phase condition on `f` is one on the real and imaginary parts of M. `None` when a
+/// root has no conjugate (M's coefficients would not be real).
+pub(super) fn mirrored_polynomial(f: &TransferFunction) -> Option<(f64, Vec<f64>)> {
     let scale = frequency_scale(f);
     let roots: Vec<Complex<f64>> = f
         .zeros
@@ -278,9 +280,17 @@ pub(super) fn phase_candidates(f: &TransferFunction) -> Vec<f64> {
         .chain(f.poles.iter().map(|p| -p.complex() / scale))
         .collect();
     if !paired(&roots.iter().map(|&c| Root::from(c)).collect::<Vec<_>>()) {
-        return Vec::new();
+        return None;
     }
-    let m = poly::from_roots(1.0, &roots);
+    Some((scale, poly::from_roots(1.0, &roots)))
+}
+
+/// Candidate phase-crossover frequencies: ω > 0 with Im n(jω) d(−jω) = 0. With
+/// m(s) = Π(s − z) Π(s + p) (∝ n(s) d(−s)) = Σ cᵢ sⁱ, Im m(jω) = ω Σₖ (−1)ᵏ c₂ₖ₊₁ ω²ᵏ.
+pub(super) fn phase_candidates(f: &TransferFunction) -> Vec<f64> {
+    let Some((scale, m)) = mirrored_polynomial(f) else {
+        return Vec::new();
+    };
     let deg = m.len() - 1;
     // Ascending coefficient of s^i is m[deg − i]; Q(y) in descending powers of y = ω².
     let odd: Vec<usize> = (1..=deg).step_by(2).collect();
