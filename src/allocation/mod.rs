@@ -15,6 +15,7 @@
 //! | [`Method::Cgi`] | `inverse.rs` | cascaded generalized inverse / redistributed pseudo-inverse (§13.3.6) |
 //! | [`Method::Direct`] | `direct.rs` | Durham's direct allocation: d scaled to ∂Φ along its direction (§13.3.5) |
 //! | [`Method::Wls`] | `wls.rs` | min ‖W_u(u−u_d)‖² + γ‖W_v(Bu−d)‖² by an active set (QCAT `wls_alloc`) |
+//! | [`Method::Lp`] | `lp.rs` | min ‖Bu−d‖₁, then min ‖W(u−u_p)‖₁ at that error, by a bounded simplex (Bodson 2002) |
 //!
 //! The attainable moment set (vertices, facets, volume; eqs. 13.46–13.58) and the share of
 //! it a method reaches are in `ams.rs`. Numerics: m ≤ 3, so every inverse is of an m × m
@@ -38,12 +39,14 @@ mod ams;
 mod direct;
 mod inverse;
 mod linalg;
+mod lp;
 mod parse;
 mod problem;
 mod wls;
 
 pub use ams::{Ams, Facet, Reach, ams, pinv_reachable_volume, reach_fraction};
 pub use direct::facet_intersection;
+pub use lp::LpParams;
 pub use parse::{parse_demand, parse_limits, parse_matrix, parse_rates};
 use problem::finite;
 pub use problem::{AllocationError, Effectiveness, Problem, RateLimits, from_derivatives};
@@ -64,6 +67,8 @@ crate::choice::choice! {
         Direct = "direct",
         /// Weighted least squares by an active-set method (QCAT wls_alloc).
         Wls = "wls",
+        /// Linear programming: least ℓ1 moment error, then least ℓ1 control (Bodson 2002).
+        Lp = "lp",
     }
 }
 
@@ -118,6 +123,9 @@ pub enum Termination {
     Converged,
     /// The iteration cap was reached; the positions are the last (admissible) iterate.
     MaxIterations,
+    /// A numerical breakdown of the LP (a singular basis or an unbounded ray, impossible in
+    /// exact arithmetic); the positions are the last (admissible) iterate.
+    Breakdown,
 }
 
 /// Tuning of the methods; `Default` is the unweighted problem.
@@ -126,8 +134,10 @@ pub struct Params {
     /// Diagonal control weights W of uᵀWu (eq. 13.45) for the pseudo-inverse family; WLS
     /// uses W_u = W^½, the same norm; `None`: all 1.
     pub weights: Option<Vec<f64>>,
-    /// The weighted-least-squares parameters.
+    /// The weighted-least-squares parameters (its preferred positions are also the LP's).
     pub wls: WlsParams,
+    /// The linear-programming parameters.
+    pub lp: LpParams,
     /// Relative tolerance of "demand met": ‖Bu − d‖ ≤ tol · max(1, ‖d‖).
     pub tolerance: f64,
 }
@@ -137,6 +147,7 @@ impl Default for Params {
         Params {
             weights: None,
             wls: WlsParams::default(),
+            lp: LpParams::default(),
             tolerance: 1e-9,
         }
     }
@@ -166,7 +177,8 @@ pub struct Allocation {
     pub scale: Option<f64>,
     /// Surfaces at a limit (within 1e-12 of the limit's size).
     pub saturated: usize,
-    /// Iterations (cascade steps, active-set changes; 0 for closed forms).
+    /// Iterations (cascade steps, active-set changes, simplex pivots and bound flips; 0 for
+    /// closed forms).
     pub iterations: usize,
     /// Why the method stopped.
     pub termination: Termination,
@@ -200,6 +212,8 @@ pub struct Workspace {
     a: Vec<f64>,
     b: Vec<f64>,
     state: Vec<i8>,
+    /// The LP's variable states (2n + 2m).
+    lp: Vec<i8>,
 }
 
 impl Workspace {
@@ -211,6 +225,7 @@ impl Workspace {
             a: vec![0.0; n],
             b: vec![0.0; n],
             state: vec![0; n],
+            lp: Vec::with_capacity(2 * n + 6),
         }
     }
 }
@@ -396,6 +411,7 @@ impl Allocator {
         ws.a.resize(n, 0.0);
         ws.b.resize(n, 0.0);
         ws.state.resize(n, 0);
+        ws.lp.reserve(2 * n + 2 * m);
         out.u.resize(n, 0.0);
         out.achieved.resize(m, 0.0);
         let (mut lo, mut hi) = (std::mem::take(&mut ws.lo), std::mem::take(&mut ws.hi));
@@ -429,6 +445,12 @@ impl Allocator {
                     &mut out.u,
                     ws,
                 );
+                out.iterations = it;
+                out.termination = term;
+            }
+            Method::Lp => {
+                let (it, term) =
+                    lp::solve(&p.b.columns, m, &self.params, &d, &lo, &hi, &mut out.u, ws);
                 out.iterations = it;
                 out.termination = term;
             }

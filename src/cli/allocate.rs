@@ -66,7 +66,8 @@ pub struct AllocateArgs {
     /// row) or in moment order; streamed, one output row per input row and method.
     #[arg(long, value_name = "FILE.csv")]
     pub demands: Option<PathBuf>,
-    /// Method: pinv, clip, cgi, direct, wls, or all.
+    /// Method: pinv, clip, cgi, direct, wls, lp (least l1 error, then least l1 control), or
+    /// all (comma-separated for several).
     #[arg(long, default_value = "all", value_parser = method_list)]
     pub method: MethodList,
     /// Diagonal control weights W of u'Wu (weighted pseudo-inverse eq. 13.45; wls uses
@@ -99,7 +100,7 @@ fn method_list(text: &str) -> Result<MethodList, String> {
     text.split(',')
         .map(|t| {
             Method::from_name(t.trim())
-                .ok_or_else(|| format!("`{t}`: methods are pinv, clip, cgi, direct, wls, all"))
+                .ok_or_else(|| format!("`{t}`: methods are pinv, clip, cgi, direct, wls, lp, all"))
         })
         .collect::<Result<_, _>>()
         .map(MethodList)

@@ -227,6 +227,7 @@ fn identity_b_by_hand() {
         Method::Cgi,
         Method::Direct,
         Method::Wls,
+        Method::Lp,
     ] {
         let r = a.allocate(method, &[0.5, -0.25, 0.0], None).unwrap();
         for (x, e) in r.u.iter().zip([0.5, -0.25, 0.0]) {
@@ -300,7 +301,13 @@ fn rate_limits_make_a_frame_box() {
         dt: 0.1,
     });
     let a = Allocator::new(p.unwrap(), Params::default()).unwrap();
-    for method in [Method::Clip, Method::Cgi, Method::Direct, Method::Wls] {
+    for method in [
+        Method::Clip,
+        Method::Cgi,
+        Method::Direct,
+        Method::Wls,
+        Method::Lp,
+    ] {
         let r = a
             .allocate(method, &[1.0, 0.0, 0.0], Some(&[0.5, 0.0, 0.0]))
             .unwrap();
@@ -355,7 +362,13 @@ fn allocate_into_allocates_nothing_per_demand() {
     let a = durham(b_full());
     let mut out = allocation::Allocation::new(5, 3);
     let mut ws = allocation::Workspace::new(5);
-    for method in [Method::Pinv, Method::Cgi, Method::Direct, Method::Wls] {
+    for method in [
+        Method::Pinv,
+        Method::Cgi,
+        Method::Direct,
+        Method::Wls,
+        Method::Lp,
+    ] {
         a.allocate_into(
             method,
             &[0.3, -0.2, 0.1],
@@ -399,7 +412,9 @@ fn cli_reproduces_eq_13_40() {
     let rows: Vec<Vec<String>> = lines
         .map(|l| l.split(',').map(str::to_string).collect())
         .collect();
-    assert_eq!(rows.len(), 5);
+    assert_eq!(rows.len(), 6);
+    let lp = rows.iter().find(|r| r[1] == "lp").unwrap();
+    assert_eq!(lp[col("reached")], "true");
     let clip = rows.iter().find(|r| r[1] == "clip").unwrap();
     let l: f64 = clip[col("l")].parse().unwrap();
     assert_printed("CLI m_Sat l", l, "2.4372", 2e-4);
@@ -625,4 +640,66 @@ fn extreme_moments_by_inspection_and_eq_13_42() {
         .unwrap();
     assert!((f.normal[0] - 1.0).abs() < 1e-12, "{:?}", f.normal);
     assert_eq!(f.limits, vec![0, 0, -1, 1, 1]);
+}
+
+#[test]
+fn lp_matches_linprog_on_eq_13_40() {
+    // scipy.optimize.linprog (HiGHS, tolerances 1e-10) on an independent formulation
+    // (tests/crosscheck/allocation_crosscheck.py, `lp_reference`): stage 1 e* = min ‖Bu − d‖₁,
+    // stage 2 min Σ W_j |u_j| with ‖Bu − d‖₁ ≤ e*, printed B, limits ±1. Two runs of the
+    // reference differ by 2e-13 (its own rounding): tolerance 1e-11.
+    let a = durham(b_printed());
+    let weighted = {
+        let b = Effectiveness::from_rows(&b_printed()).unwrap();
+        let p = Problem::new(b, vec![-1.0; 5], vec![1.0; 5]).unwrap();
+        let params = Params {
+            weights: Some(vec![1.0, 2.0, 3.0, 4.0, 5.0]),
+            ..Default::default()
+        };
+        Allocator::new(p, params).unwrap()
+    };
+    let w = [1.0, 2.0, 3.0, 4.0, 5.0];
+    for (alloc, weights, d, e_ref, c_ref) in [
+        (&a, None, [2.8573, 0.4560, 0.9058], 0.0, 4.999632219746548),
+        (&a, None, [0.3, -0.2, 0.1], 0.0, 0.4301312778263783),
+        (
+            &a,
+            None,
+            [4.0, 1.0, -2.0],
+            1.3204225759345798,
+            4.068195093457943,
+        ),
+        (&a, None, [5.7146, 0.912, 1.8116], 4.2189, 5.0),
+        (
+            &weighted,
+            Some(w),
+            [0.3, -0.2, 0.1],
+            0.0,
+            1.4859918649340087,
+        ),
+        (
+            &weighted,
+            Some(w),
+            [4.0, 1.0, -2.0],
+            1.3204225759345798,
+            11.27278037383177,
+        ),
+    ] {
+        let r = alloc.allocate(Method::Lp, &d, None).unwrap();
+        let e1: f64 = (0..3).map(|i| (r.achieved[i] - d[i]).abs()).sum();
+        let c1: f64 = (0..5)
+            .map(|j| weights.map_or(1.0, |w: [f64; 5]| w[j]) * r.u[j].abs())
+            .sum();
+        assert!((e1 - e_ref).abs() <= 1e-12, "{d:?}: e* {e1} vs {e_ref}");
+        assert!(
+            (c1 - c_ref).abs() <= 1e-11,
+            "{d:?}: control {c1} vs {c_ref}"
+        );
+        assert!(r.admissible, "{r:?}");
+        assert_eq!(r.reached, e_ref == 0.0);
+        assert_eq!(r.attainable, Some(e_ref == 0.0));
+        if e_ref == 0.0 {
+            assert!(r.error <= 1e-12, "{r:?}");
+        }
+    }
 }
