@@ -2,7 +2,8 @@
 //! reusing entry point `allocate_into`, no attainability verdict: the method alone), and
 //! the attainable moment set of a 3 × 20 B (facets, vertices, volume). B is the formula
 //! b_ij = sin(0.37 k² + 1.1 k + 0.3), k = i n + j, limits ±0.5, shared with the peer script
-//! (benches/compare/allocation_peer.py: scipy lsq_linear and linprog on the same problems).
+//! (benches/compare/allocation_peer.py: scipy lsq_linear and linprog on the same problems;
+//! the two-stage LP of `Method::Lp` against two `linprog` calls).
 //! Results in docs/performance.md. Run with `cargo bench --bench allocation`.
 
 use divan::{Bencher, black_box};
@@ -62,6 +63,11 @@ fn cgi_3x10(bencher: Bencher, which: usize) {
 #[divan::bench(args = [0, 1])]
 fn wls_3x10(bencher: Bencher, which: usize) {
     one(bencher, Method::Wls, which, Verdict::Skip);
+}
+
+#[divan::bench(args = [0, 1])]
+fn lp_3x10(bencher: Bencher, which: usize) {
+    one(bencher, Method::Lp, which, Verdict::Skip);
 }
 
 #[divan::bench(args = [0, 1])]

@@ -14,7 +14,13 @@ Checked, per demand (phugoid's values from `--format csv`):
 * WLS: scipy `lsq_linear` (method bvls, tol 1e-13) on the same objective
   [sqrt(gamma) B; I] u ~ [sqrt(gamma) d; 0] within the limits: achieved moments and u;
 * pinv / clip / cgi: numpy reference implementations (np.linalg.pinv; the cascade with the
-  least-squares inverse of the free columns), achieved moments.
+  least-squares inverse of the free columns), achieved moments;
+* lp: `linprog` (HiGHS, tolerances 1e-10) on an independent formulation (`lp_reference`:
+  stage 1 min sum s, -s <= B u - d <= s; stage 2 min sum w t, -t <= u - u_p <= t with
+  sum s <= e*): the stage-1 optimal l1 error (relative to max(1, |d|_1)), the stage-2
+  optimal l1 control norm (relative to max(1, norm)), the verdict `reached` against
+  e* <= 1e-9 max(1, |d|_2), positions within limits; unweighted (the `all` run) and again
+  with random weights in [0.5, 2] (`--method lp --weights`).
 Per problem: the AMS volume (area for m = 2) against scipy ConvexHull of the 2^n vertices
 (n <= 12) and the determinant formula (all n), and for 100 problems (n <= 12) the pinv share
 and the volume against an independent numpy Monte Carlo (ConvexHull membership), within 4
@@ -51,6 +57,35 @@ def c_star(B, d, lo, hi):
                   method="highs")
     assert res.status == 0, res.message
     return res.x[-1], res.x[:n]
+
+
+LP_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+def lp_reference(B, d, lo, hi, w=None, up=None):
+    """Stage 1: e* = min ||B u - d||_1 over lo <= u <= hi; stage 2: min sum w |u - up| with
+    ||B u - d||_1 <= e*. Variables [u, s] and [u, s, t]; returns (e*, control norm, u)."""
+    m, n = B.shape
+    w = np.ones(n) if w is None else w
+    up = np.clip(np.zeros(n) if up is None else up, lo, hi)
+    eye, zeros = np.eye(m), np.zeros
+    a1 = np.block([[B, -eye], [-B, -eye]])
+    b1 = np.concatenate([d, -d])
+    c1 = np.concatenate([np.zeros(n), np.ones(m)])
+    bounds = list(zip(lo, hi)) + [(0, None)] * m
+    r1 = linprog(c1, A_ub=a1, b_ub=b1, bounds=bounds, method="highs", options=LP_OPTIONS)
+    assert r1.status == 0, r1.message
+    e = r1.fun
+    eye_n = np.eye(n)
+    a2 = np.block([[B, -eye, zeros((m, n))], [-B, -eye, zeros((m, n))],
+                   [eye_n, zeros((n, m)), -eye_n], [-eye_n, zeros((n, m)), -eye_n],
+                   [zeros((1, n)), np.ones((1, m)), zeros((1, n))]])
+    b2 = np.concatenate([d, -d, up, -up, [e]])
+    c2 = np.concatenate([np.zeros(n + m), w])
+    r2 = linprog(c2, A_ub=a2, b_ub=b2, bounds=bounds + [(0, None)] * n, method="highs",
+                 options=LP_OPTIONS)
+    assert r2.status == 0, r2.message
+    return e, r2.fun, r2.x[:n]
 
 
 def cgi(B, d, lo, hi):
@@ -91,8 +126,9 @@ def main():
         count = int(sys.argv[sys.argv.index("--count") + 1])
     rng = np.random.default_rng(20261216)
     worst = {k: 0.0 for k in ["scale_rel", "direct_in", "direct_out", "wls_moment", "wls_u",
-                              "pinv", "clip", "cgi", "vol_hull_rel", "vol_det_rel"]}
-    verdicts = agree = 0
+                              "pinv", "clip", "cgi", "vol_hull_rel", "vol_det_rel",
+                              "lp_error", "lp_control", "lp_error_w", "lp_control_w"]}
+    verdicts = agree = lp_agree = 0
     mc_checks = mc_fail = 0
     mc_worst_sigma = 0.0
     with tempfile.TemporaryDirectory() as tmp:
@@ -124,6 +160,11 @@ def main():
             common = ["--matrix", mat, "--limits", limits, "--position-unit", "none"]
             out = run(common + ["--demands", dpath, "--format", "csv"])
             rows = list(csv.DictReader(io.StringIO(out)))
+            weights = rng.uniform(0.5, 2.0, n)
+            wtext = ",".join(repr(float(x)) for x in weights)
+            out_w = run(common + ["--demands", dpath, "--format", "csv", "--method", "lp",
+                                  "--weights", wtext])
+            rows_w = list(csv.DictReader(io.StringIO(out_w)))
             names = [f"u{j + 1}" for j in range(n)]
             mom = ["l", "m", "n"] if m == 3 else ["l", "n"]
             for i, d in enumerate(demands):
@@ -158,6 +199,24 @@ def main():
                 worst["pinv"] = max(worst["pinv"], np.abs(up - u["pinv"]).max())
                 worst["clip"] = max(worst["clip"], np.abs(B @ np.clip(up, lo, hi) - ach["clip"]).max())
                 worst["cgi"] = max(worst["cgi"], np.abs(B @ cgi(B, d, lo, hi) - ach["cgi"]).max())
+                # LP: stage-1 l1 error and stage-2 l1 control norm against linprog.
+                lp_rows = [(by["lp"], None, ""), (rows_w[i], weights, "_w")]
+                for r, w, tag in lp_rows:
+                    assert r["method"] == "lp" and int(r["row"]) == i + 1
+                    ul = np.array([float(r[x]) for x in names])
+                    al = np.array([float(r[x]) for x in mom])
+                    assert np.all(ul >= lo - 1e-12) and np.all(ul <= hi + 1e-12)
+                    e_ref, c_ref, _ = lp_reference(B, d, lo, hi, w)
+                    e_ours = np.abs(al - d).sum()
+                    ww = np.ones(n) if w is None else w
+                    c_ours = (ww * np.abs(ul - np.clip(0.0, lo, hi))).sum()
+                    worst["lp_error" + tag] = max(worst["lp_error" + tag],
+                                                  abs(e_ours - e_ref) / max(1.0, np.abs(d).sum()))
+                    worst["lp_control" + tag] = max(worst["lp_control" + tag],
+                                                    abs(c_ours - c_ref) / max(1.0, c_ref))
+                    if tag == "":
+                        verdicts_lp = e_ref <= 1e-9 * max(1.0, np.linalg.norm(d))
+                        lp_agree += (r["reached"] == "true") == verdicts_lp == att
             # AMS volume.
             ams = json.loads(run(common + ["--ams", "--format", "json", "--method", "pinv",
                                            "--samples", "2000"]))
@@ -193,6 +252,7 @@ def main():
         "problems": count,
         "demands": verdicts,
         "attainability_agree": int(agree),
+        "lp_reached_agree": int(lp_agree),
         "worst": {k: float(v) for k, v in worst.items()},
         "mc_checks": mc_checks,
         "mc_outside_4_sigma": int(mc_fail),
@@ -201,7 +261,8 @@ def main():
     print(json.dumps(summary, indent=2))
     ok = (agree == verdicts and worst["direct_in"] < 1e-9 and worst["pinv"] < 1e-9
           and worst["clip"] < 1e-9 and worst["cgi"] < 1e-9 and worst["vol_det_rel"] < 1e-9
-          and worst["vol_hull_rel"] < 1e-9 and mc_fail <= 1)
+          and worst["vol_hull_rel"] < 1e-9 and mc_fail <= 1 and lp_agree == verdicts
+          and all(worst[k] < 1e-9 for k in ["lp_error", "lp_control", "lp_error_w", "lp_control_w"]))
     sys.exit(0 if ok else 1)
 
 
