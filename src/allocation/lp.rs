@@ -253,8 +253,8 @@ pub fn solve(
         }
         // Pricing.
         let (mut enter, mut best) = (usize::MAX, 0.0);
-        for k in 0..lp.len() {
-            if state[k] == BASIC || lp.upper(k) <= 0.0 {
+        for (k, &sk) in state.iter().enumerate() {
+            if sk == BASIC || lp.upper(k) <= 0.0 {
                 continue;
             }
             let a = lp.column(k);
@@ -275,11 +275,7 @@ pub fn solve(
             } else {
                 continue;
             };
-            let improving = if state[k] == AT_LOWER {
-                dk < -tol
-            } else {
-                dk > tol
-            };
+            let improving = if sk == AT_LOWER { dk < -tol } else { dk > tol };
             if improving {
                 if bland {
                     enter = k;
@@ -489,7 +485,7 @@ mod tests {
         let inv = invert(&a, 3).unwrap();
         for (i, row) in a.iter().enumerate() {
             for j in 0..3 {
-                let s: f64 = (0..3).map(|k| row[k] * inv[k][j]).sum();
+                let s: f64 = row.iter().zip(&inv).map(|(x, r)| x * r[j]).sum();
                 assert!((s - if i == j { 1.0 } else { 0.0 }).abs() < 1e-15);
             }
         }

@@ -245,10 +245,12 @@ enum Command {
             root counts, types, times to double/half and phugoid period at every point"
     )]
     EnginePlane(orbital::PlaneArgs),
-    /// Control allocation (Durham §13.3): surface positions for demanded moments by pseudo-inverse, clipping, CGI, direct allocation or WLS; the attainable moment set.
+    /// Control allocation (Durham §13.3): surface positions for demanded moments by pseudo-inverse, clipping, CGI, direct allocation, WLS or linear programming; the attainable moment set.
     #[command(after_help = "Examples:\n  \
         phugoid allocate examples/allocation/durham-13-40.toml --moment \"l=2.8573, m=0.4560, n=0.9058\"\n      \
-            eq. 13.40: the pseudo-inverse saturates u1 and u5; clip, CGI, direct and WLS beside it\n  \
+            eq. 13.40: the pseudo-inverse saturates u1 and u5; clip, CGI, direct, WLS and LP beside it\n  \
+        phugoid allocate examples/allocation/durham-13-40.toml --moment 4,1,-2 --method direct,wls,lp\n      \
+            an unattainable demand: the point in its direction, the least l2 error, the least l1 error\n  \
         phugoid allocate examples/allocation/durham-13-40.toml --ams\n      \
             the attainable moment set: volume, facets (eq. 13.52), share each method reaches\n  \
         phugoid allocate examples/allocation/durham-13-40.toml --demands examples/allocation/demands.csv --method direct,wls --format csv\n      \

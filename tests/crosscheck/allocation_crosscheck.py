@@ -214,6 +214,12 @@ def main():
                                                   abs(e_ours - e_ref) / max(1.0, np.abs(d).sum()))
                     worst["lp_control" + tag] = max(worst["lp_control" + tag],
                                                     abs(c_ours - c_ref) / max(1.0, c_ref))
+                    if os.environ.get("DEBUG_LP") and abs(c_ours - c_ref) > 1e-12 * max(1.0, c_ref):
+                        _, _, u_ref = lp_reference(B, d, lo, hi, w)
+                        print(json.dumps({"k": k, "i": i, "tag": tag, "c_ours": c_ours, "c_ref": c_ref,
+                                          "e_ours": e_ours, "e_ref": e_ref,
+                                          "e_of_ref_u": float(np.abs(B @ u_ref - d).sum()),
+                                          "iters": r["iterations"]}), file=sys.stderr)
                     if tag == "":
                         verdicts_lp = e_ref <= 1e-9 * max(1.0, np.linalg.norm(d))
                         lp_agree += (r["reached"] == "true") == verdicts_lp == att
