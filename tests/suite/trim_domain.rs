@@ -238,3 +238,167 @@ fn warnings_reach_stderr_and_json() {
     let (_, _, err) = run(&["trim", "aircraft/a4-skyhawk.toml", "--speed", "446.6ft/s"]);
     assert!(!err.contains("warning"), "{err}");
 }
+
+/// The declared limits are "beyond" limits (aero::Envelope): a trim exactly at a limit is
+/// within it, the next representable value past it is beyond. `check` is a function of the
+/// model and the trim, so the limits are set to the trim's own values.
+#[test]
+fn a_trim_exactly_at_a_declared_limit_is_within_it() {
+    let ac = aircraft::parse("a4.toml", &a4_text()).unwrap();
+    let mut model = ac.nonlinear.unwrap();
+    let t = trim::trim(&model, &TrimSpec::level(A4_SPEED_FT_S * FOOT, 0.0)).unwrap();
+    assert_eq!(t.warnings, vec![]);
+    let at = |env: phugoid::aero::Envelope, m: &mut phugoid::dynamics::NonlinearModel| {
+        m.envelope = env;
+        trim::domain::check(m, &t)
+    };
+    let none = phugoid::aero::Envelope::default();
+    let exactly = phugoid::aero::Envelope {
+        alpha_min_rad: Some(t.alpha_rad),
+        alpha_max_rad: Some(t.alpha_rad),
+        cl_max: Some(t.cl),
+        mach_max: Some(t.mach),
+    };
+    assert_eq!(at(exactly, &mut model), vec![]);
+    let past = [
+        phugoid::aero::Envelope {
+            alpha_min_rad: Some(t.alpha_rad.next_up()),
+            ..none
+        },
+        phugoid::aero::Envelope {
+            alpha_max_rad: Some(t.alpha_rad.next_down()),
+            ..none
+        },
+        phugoid::aero::Envelope {
+            cl_max: Some(t.cl.next_down()),
+            ..none
+        },
+        phugoid::aero::Envelope {
+            mach_max: Some(t.mach.next_down()),
+            ..none
+        },
+    ];
+    let expected = [
+        TrimWarning::AlphaBeyondLimit {
+            alpha_rad: t.alpha_rad,
+            limit_rad: t.alpha_rad.next_up(),
+        },
+        TrimWarning::AlphaBeyondLimit {
+            alpha_rad: t.alpha_rad,
+            limit_rad: t.alpha_rad.next_down(),
+        },
+        TrimWarning::LiftBeyondMaximum {
+            cl: t.cl,
+            cl_max: t.cl.next_down(),
+        },
+        TrimWarning::MachBeyondLimit {
+            mach: t.mach,
+            mach_max: t.mach.next_down(),
+        },
+    ];
+    for (env, w) in past.into_iter().zip(expected) {
+        assert_eq!(at(env, &mut model), vec![w]);
+    }
+}
+
+/// Durham's derivative model is flagged "more than" 10° from its reference α: exactly 10°
+/// either side is within, the next value past it beyond.
+#[test]
+fn ten_degrees_from_the_reference_alpha_is_within_the_range() {
+    let ac = aircraft::parse("a4.toml", &a4_text()).unwrap();
+    let model = ac.nonlinear.unwrap();
+    let mut t = trim::trim(&model, &TrimSpec::level(A4_SPEED_FT_S * FOOT, 0.0)).unwrap();
+    let range = trim::domain::DERIVATIVE_ALPHA_RANGE_RAD;
+    assert_eq!(range, 10f64.to_radians());
+    for alpha in [range, -range] {
+        t.alpha_rad = alpha;
+        assert_eq!(trim::domain::check(&model, &t), vec![]);
+    }
+    for alpha in [range.next_up(), (-range).next_down()] {
+        t.alpha_rad = alpha;
+        assert_eq!(
+            trim::domain::check(&model, &t),
+            vec![TrimWarning::AlphaFarFromReference { alpha_rad: alpha }]
+        );
+    }
+}
+
+/// Across Mach 1 the compressibility factor's change is infinite, whichever side the
+/// reference is on; below it √(1 − M²) (python, math.sqrt): M = 0.4 vs a reference of 0:
+/// 1/0.91651514 − 1 = 0.09108945, reversed 0.91651514 − 1 = −0.08348486.
+#[test]
+fn compressibility_change_across_and_below_mach_one() {
+    use phugoid::trim::domain::compressibility_change as change;
+    for (m, r) in [(0.6, 1.0), (1.0, 0.4), (1.2, 0.4), (0.4, 1.2)] {
+        assert_eq!(change(m, r), f64::INFINITY, "{m} vs {r}");
+    }
+    assert!((change(0.4, 0.0) - 0.09108945).abs() < 5e-9);
+    assert!((change(0.0, 0.4) + 0.08348486).abs() < 5e-9);
+    // Supersonic both: Ackeret √(M² − 1), M = 1.2 vs a reference of 1.5:
+    // √1.25/√0.44 − 1 = 0.68549966.
+    assert!((change(1.2, 1.5) - 0.68549966).abs() < 5e-9);
+}
+
+/// A control feeding a table is named as the file spells it, with its unit: the F-16's
+/// `elevator_deg` input of CX and Cm (breakpoints −24…24°) at 24.5° (within the control's
+/// ±25° limit) is "elevator (deg)".
+#[test]
+fn a_control_beyond_its_table_is_named_with_its_unit() {
+    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
+        .unwrap()
+        .nonlinear
+        .unwrap();
+    let mut t = trim::trim(&model, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
+    t.controls[1] = 24.5f64.to_radians();
+    let w = trim::domain::check(&model, &t);
+    let [
+        TrimWarning::OutsideTable {
+            tables,
+            input,
+            value,
+            low,
+            high,
+        },
+    ] = &w[..]
+    else {
+        panic!("{w:?}")
+    };
+    assert_eq!(input, "elevator (deg)");
+    assert_eq!(tables, &["CX".to_string(), "Cm".to_string()]);
+    assert!((value - 24.5).abs() < 1e-12, "{value}");
+    assert_eq!((*low, *high), (-24.0, 24.0));
+}
+
+/// An engine whose thrust is one table (`model = "table"`) is checked like the
+/// Stevens–Lewis engine's three: the F-16's military-thrust table alone at Mach 1.791
+/// (the thrust tables removed from the aerodynamic build-up, as for a derivative model).
+#[test]
+fn a_table_engine_beyond_its_breakpoints_is_flagged() {
+    use phugoid::propulsion::ThrustModel;
+    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
+        .unwrap()
+        .nonlinear
+        .unwrap();
+    let t = trim::trim(&model, &TrimSpec::level(2000.0 * FOOT, 0.0)).unwrap();
+    let mut table_engine = model.clone();
+    let ThrustModel::StevensLewis { mil, .. } = &model.engines[0].thrust else {
+        panic!("the F-16 engine is Stevens & Lewis's")
+    };
+    table_engine.engines[0].thrust = ThrustModel::Table { table: mil.clone() };
+    // The file's thrust tables are also among the build-up's tables, which are checked
+    // first and would name them; drop them so only the engine's own table is checked.
+    let phugoid::aero::AeroModel::BuildUp(b) = &mut table_engine.aero else {
+        panic!("the F-16 aerodynamics are a build-up")
+    };
+    b.tables.retain(|t| !t.table.name.starts_with("thrust"));
+    assert_eq!(
+        trim::domain::check(&table_engine, &t),
+        vec![TrimWarning::OutsideTable {
+            tables: vec!["thrust_mil".into()],
+            input: "mach".into(),
+            value: t.mach,
+            low: 0.0,
+            high: 1.0,
+        }]
+    );
+}

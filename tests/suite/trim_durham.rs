@@ -422,3 +422,87 @@ fn problem_5_engine_out_with_bank_limit() {
     assert!((t.beta_rad - hand[0]).abs() < 1e-9);
     assert!((t.controls[2] - hand[1]).abs() < 1e-9 && (t.controls[3] - hand[2]).abs() < 1e-9);
 }
+
+/// Problem 5's note: the bank held at the limit and the bank the zero-sideslip trim needs —
+/// problem 4's φ, by hand as there: sin φ = −C_yδr δr q̄S/(W cos θ) with δr from the ℓ and n
+/// equations.
+#[test]
+fn problem_5_notes_the_bank_the_zero_sideslip_trim_needs() {
+    let (ac, m, y) = twin_engine_out();
+    let r = &ac.reference;
+    let c = lat(&ac);
+    let mut spec = TrimSpec::level(r.airspeed_m_s, r.altitude_m);
+    spec.bank_limit_rad = Some(std::f64::consts::FRAC_PI_2);
+    let zero_beta = trim::trim(&m, &spec).expect("trims");
+    let qs = r.dynamic_pressure_pa() * ac.geometry.wing_area_m2;
+    let qsb = qs * ac.geometry.span_m;
+    let dr = Matrix2::new(c.cl_da, c.cl_dr, c.cn_da, c.cn_dr)
+        .lu()
+        .solve(&Vector2::new(0.0, -y * zero_beta.thrust_n / qsb))
+        .expect("solvable")[1];
+    let w = ac.mass.mass_kg * G0;
+    let needed = (-c.cy_dr * dr * qs / (w * zero_beta.pitch_rad.cos())).asin();
+    let limit = 5f64.to_radians();
+    spec.bank_limit_rad = Some(limit);
+    let t = trim::trim(&m, &spec).expect("trims");
+    let [
+        trim::TrimNote::BankLimited {
+            limit_rad,
+            needed_rad,
+        },
+    ] = t.notes[..]
+    else {
+        panic!("one bank-limit note: {:?}", t.notes)
+    };
+    assert_eq!(limit_rad, limit);
+    assert!(
+        (needed_rad - needed).abs() < 1e-9,
+        "{needed_rad} vs {needed}"
+    );
+    assert!(needed < -limit, "{needed}");
+    assert_eq!(
+        t.notes[0].to_string(),
+        format!(
+            "(bank held at its limit 5.00 deg: the zero-sideslip trim needs {:.2} deg)",
+            needed.to_degrees()
+        )
+    );
+    // Within the limit there is no note.
+    spec.bank_limit_rad = Some(1.01 * needed.abs());
+    assert_eq!(trim::trim(&m, &spec).expect("trims").notes, vec![]);
+}
+
+/// Without a bank limit, an asymmetric airplane (engine out) trims wings level with the
+/// sideslip free (Durham ch. 7 problem 4's alternative to the banked zero-sideslip trim):
+/// problem 5's equations with φ = 0, i.e. the side-force row's right side zero:
+///   [C_ℓβ C_ℓδa C_ℓδr; C_nβ C_nδa C_nδr; C_yβ 0 C_yδr] (β, δa, δr) = (0, −N_T/(q̄Sb), 0).
+#[test]
+fn engine_out_without_a_bank_limit_flies_wings_level_with_sideslip() {
+    let (ac, m, y) = twin_engine_out();
+    let r = &ac.reference;
+    let c = lat(&ac);
+    let t = trim::trim(&m, &TrimSpec::level(r.airspeed_m_s, r.altitude_m)).expect("trims");
+    assert_eq!(t.bank_rad, 0.0);
+    assert!(t.notes.is_empty());
+    let qs = r.dynamic_pressure_pa() * ac.geometry.wing_area_m2;
+    let qsb = qs * ac.geometry.span_m;
+    let lhs = Matrix3::new(
+        c.cl_beta, c.cl_da, c.cl_dr, c.cn_beta, c.cn_da, c.cn_dr, c.cy_beta, 0.0, c.cy_dr,
+    );
+    let hand = lhs
+        .lu()
+        .solve(&Vector3::new(0.0, -y * t.thrust_n / qsb, 0.0))
+        .expect("solvable");
+    println!(
+        "engine out, wings level: beta {:.4} deg (hand {:.4}), da {:.4} (hand {:.4}), dr {:.4} (hand {:.4})",
+        t.beta_rad.to_degrees(),
+        hand[0].to_degrees(),
+        t.controls[2].to_degrees(),
+        hand[1].to_degrees(),
+        t.controls[3].to_degrees(),
+        hand[2].to_degrees()
+    );
+    assert!(hand[0].abs() > 1e-3, "{}", hand[0]);
+    assert!((t.beta_rad - hand[0]).abs() < 1e-9);
+    assert!((t.controls[2] - hand[1]).abs() < 1e-9 && (t.controls[3] - hand[2]).abs() < 1e-9);
+}
