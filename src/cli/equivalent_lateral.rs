@@ -110,7 +110,7 @@ fn figure(aircraft: &str, fit: &LateralFit, targets: &LateralTargets) -> Result<
 }
 
 /// The unit of signal `name` among `signals`, or `default`.
-fn unit_of<'a>(
+pub(super) fn unit_of<'a>(
     signals: &'a [phugoid::state_space::Signal],
     name: &str,
     default: &'a str,

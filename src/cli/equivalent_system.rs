@@ -243,14 +243,8 @@ pub fn summary(fit: &PitchFit) -> String {
 /// One row per parameter and mismatch: quantity, unit, value, fixed, and the mismatch
 /// rise for a ±10 % change; K_θ in the units of `ss`'s q and input.
 pub fn parameter_table(fit: &PitchFit, ss: &StateSpace) -> DataTable {
-    let unit = |signals: &[phugoid::state_space::Signal], name: &str, default: &str| {
-        signals
-            .iter()
-            .find(|s| s.name == name)
-            .map_or(default.to_string(), |s| s.unit.clone())
-    };
-    let input_unit = unit(&ss.inputs, &fit.input, "1");
-    let q_unit = unit(&ss.states, "q", "rad/s");
+    let input_unit = super::equivalent_lateral::unit_of(&ss.inputs, &fit.input, "1");
+    let q_unit = super::equivalent_lateral::unit_of(&ss.states, "q", "rad/s");
     let mut t = DataTable::new(
         "",
         &[

@@ -167,7 +167,6 @@ pub fn lateral_targets(
     let held = |z: &Complex<f64>| !real_in_band.contains(z);
     let make =
         |f: &TransferFunction, zeros: Option<&[Complex<f64>]>| -> Result<Response, LoesError> {
-            let bode = freq::bode(f, &grid)?;
             let fixed = grid
                 .iter()
                 .map(|&w| {
@@ -175,20 +174,7 @@ pub fn lateral_targets(
                     zeros.map_or(s, |z| z.iter().filter(|z| held(z)).map(|z| s - z).product())
                 })
                 .collect();
-            Ok(Response {
-                is_q: false,
-                input: f.input.name.clone(),
-                output: f.output.name.clone(),
-                freq: grid.clone(),
-                high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
-                high_db: bode.mag_db,
-                high_deg: bode.phase_deg,
-                fixed,
-                sign: Complex::new(1.0, 0.0),
-                starts: Vec::new(),
-                fixed_poles: Vec::new(),
-                poles: f.poles.clone(),
-            })
+            Response::on_grid(f, &grid, fixed)
         };
     let mut responses = vec![make(p, None)?];
     if let Some(b) = beta {

@@ -38,6 +38,32 @@ pub struct Response {
     pub poles: Vec<Root>,
 }
 
+impl Response {
+    /// `f` on `grid` (its values, dB and degrees), with the fixed factor `fixed` at each
+    /// point, sign +1, no starts and no fixed poles.
+    pub fn on_grid(
+        f: &TransferFunction,
+        grid: &[f64],
+        fixed: Vec<Complex<f64>>,
+    ) -> Result<Response, LoesError> {
+        let bode = freq::bode(f, grid)?;
+        Ok(Response {
+            is_q: false,
+            input: f.input.name.clone(),
+            output: f.output.name.clone(),
+            freq: grid.to_vec(),
+            high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
+            high_db: bode.mag_db,
+            high_deg: bode.phase_deg,
+            fixed,
+            sign: Complex::new(1.0, 0.0),
+            starts: Vec::new(),
+            fixed_poles: Vec::new(),
+            poles: f.poles.clone(),
+        })
+    }
+}
+
 /// Within this multiple of the largest |phugoid pole| a zero is a low-frequency zero.
 const LOW_ZERO_FACTOR: f64 = 3.0;
 
@@ -150,7 +176,6 @@ pub fn targets(
     let fixed_poles: Vec<Root> = phugoid.iter().map(|&p| Root::from(p)).collect();
     let make = |f: &TransferFunction, is_q: bool| -> Result<Response, LoesError> {
         let lz = low(f);
-        let bode = freq::bode(f, &grid)?;
         let fixed = grid
             .iter()
             .map(|&w| {
@@ -162,17 +187,9 @@ pub fn targets(
             .collect();
         Ok(Response {
             is_q,
-            input: f.input.name.clone(),
-            output: f.output.name.clone(),
-            freq: grid.clone(),
-            high: grid.iter().map(|&w| freq::evaluate(f, w)).collect(),
-            high_db: bode.mag_db,
-            high_deg: bode.phase_deg,
-            fixed,
-            sign: Complex::new(1.0, 0.0),
             starts: starts.clone(),
             fixed_poles: fixed_poles.clone(),
-            poles: f.poles.clone(),
+            ..Response::on_grid(f, &grid, fixed)?
         })
     };
     let mut out = vec![make(q, true)?];
