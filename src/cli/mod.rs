@@ -204,7 +204,7 @@ enum Command {
         phugoid orbital aircraft/etkin-vehicle.toml --altitude 146000 --engine rocket --format json\n      \
             near the resonance altitude, everything as JSON (docs/output.md)")]
     Orbital(orbital::OrbitalArgs),
-    /// Nonlinear 6-DOF time history of an aircraft flown from a trim with control inputs, or of a [rigid_body] vehicle (NESC check cases), over a flat, spherical or WGS-84 Earth.
+    /// Nonlinear 6-DOF time history of an aircraft flown from a trim with control inputs, of a [rigid_body] vehicle (NESC check cases), or of an [orbital] vehicle in circular flight, over a flat, spherical or WGS-84 Earth.
     #[command(after_help = "Examples:\n  \
         phugoid simulate aircraft/a4-skyhawk.toml --input \"elevator=doublet(1deg, at=1s, width=0.5s)\" --duration 60s --dt 1s --no-ground\n      \
             the A-4 from its reference trim: a 1 deg elevator doublet and the phugoid after it\n  \
@@ -223,7 +223,9 @@ enum Command {
         phugoid simulate aircraft/nesc/sphere-drag.toml --wind east=-20ft/s --wind-shear east=0.003\n      \
             NESC case 8 (add --earth wgs84): eastward wind 0.003/s * h - 20 ft/s\n  \
         phugoid simulate aircraft/nesc/cannonball-east.toml --integrator rk4 --format json\n      \
-            NESC case 9 on the flat Earth with fixed-step RK4 (0.01 s)")]
+            NESC case 9 on the flat Earth with fixed-step RK4 (0.01 s)\n  \
+        phugoid simulate aircraft/etkin-vehicle.toml --altitude 50km --engine rocket --velocity-ned 0,5403.9,0 --duration 3000s --dt 10s\n      \
+            Etkin's vehicle in circular flight over the sphere, 0.5 m/s fast: the phugoid (248 s) and the growing height mode of `phugoid orbital`")]
     Simulate(simulate::SimulateArgs),
     /// Sweep of the orbital analysis in altitude (figs. 2-3, 5, 10-15), with the omega^2 = 2 and near-resonance altitudes.
     #[command(
@@ -437,10 +439,21 @@ const NOT_CONDITIONS: [&str; 5] = ["format", "units", "linearize", "modes", "ful
 impl TrimOption {
     /// The aircraft, with the `--set` overrides given inside `--trim`, and the trim request.
     pub fn load(&self, file: &std::path::Path) -> Result<(Aircraft, Option<TrimRequest>), Failure> {
+        let (name, text) = output::read_input(file)?;
+        self.load_text(file, &name, &text)
+    }
+
+    /// [`TrimOption::load`] of a file already read (`name` as shown in messages).
+    pub fn load_text(
+        &self,
+        file: &std::path::Path,
+        name: &str,
+        text: &str,
+    ) -> Result<(Aircraft, Option<TrimRequest>), Failure> {
         let Some(flags) = self.flags(file)? else {
-            return Ok((load_aircraft(file, &[])?, None));
+            return Ok((parse_aircraft(name, text, &[])?, None));
         };
-        let aircraft = load_aircraft(file, &trim::overrides(&flags.set)?)?;
+        let aircraft = parse_aircraft(name, text, &trim::overrides(&flags.set)?)?;
         Ok((aircraft, Some(flags.request())))
     }
 
@@ -676,8 +689,17 @@ pub fn load_aircraft(
     overrides: &[(String, String)],
 ) -> Result<Aircraft, Failure> {
     let (name, text) = output::read_input(path)?;
+    parse_aircraft(&name, &text, overrides)
+}
+
+/// [`load_aircraft`] of a file already read.
+fn parse_aircraft(
+    name: &str,
+    text: &str,
+    overrides: &[(String, String)],
+) -> Result<Aircraft, Failure> {
     let aircraft =
-        aircraft::parse_with_overrides(&name, &text, overrides, "--set").map_err(Failure::of)?;
+        aircraft::parse_with_overrides(name, text, overrides, "--set").map_err(Failure::of)?;
     for w in &aircraft.warnings {
         eprintln!("warning: {w}");
     }

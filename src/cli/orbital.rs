@@ -96,7 +96,7 @@ pub struct PlaneArgs {
 }
 
 /// Input errors (bad ranges, altitudes outside the atmosphere) exit 2, the rest 1.
-fn failure(e: OrbitalError) -> Failure {
+pub(super) fn failure(e: OrbitalError) -> Failure {
     match e {
         OrbitalError::Atmosphere(_) | OrbitalError::Range(_) => Failure::input(e),
         _ => Failure::analysis(e),
@@ -114,7 +114,8 @@ fn load(args: &VehicleArgs) -> Result<Vehicle, Failure> {
     Ok(v)
 }
 
-fn thrust_law(args: &ThrustArgs, vehicle: &Vehicle) -> Result<ThrustLaw, Failure> {
+/// The thrust law of the flags, else of the file.
+pub(super) fn thrust_law(args: &ThrustArgs, vehicle: &Vehicle) -> Result<ThrustLaw, Failure> {
     let alpha = vehicle.thrust.map_or(0.0, |t| t.thrust_alpha);
     match (args.xu, args.xr, args.engine, vehicle.thrust) {
         (Some(x_u), Some(x_r), _, _) => Ok(ThrustLaw {

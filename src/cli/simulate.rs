@@ -1,6 +1,6 @@
-//! `phugoid simulate`: nonlinear 6-DOF time history of a `[rigid_body]` vehicle, or of an
-//! aircraft's nonlinear (or derivative) model flown from a trim with control inputs, over a
-//! flat, spherical or WGS-84 Earth. Parses the options, builds the library's
+//! `phugoid simulate`: nonlinear 6-DOF time history of a `[rigid_body]` vehicle, of an
+//! aircraft's nonlinear (or derivative) model flown from a trim with control inputs, or of an
+//! `[orbital]` vehicle from its circular flight, over a flat, spherical or WGS-84 Earth. Parses the options, builds the library's
 //! [`SimulationOptions`], initial condition and control schedule, calls
 //! [`simulate::simulate_inputs`] and renders.
 
@@ -49,10 +49,14 @@ pub enum RateFrameArg {
 
 #[derive(Args)]
 pub struct SimulateArgs {
-    /// Vehicle file: a [rigid_body] vehicle (aircraft/nesc/sphere.toml) or an aircraft with
+    /// Vehicle file: a [rigid_body] vehicle (aircraft/nesc/sphere.toml), an aircraft with
     /// a nonlinear or derivative model (aircraft/f16.toml, aircraft/a4-skyhawk.toml), flown
-    /// from a trim.
+    /// from a trim, or an [orbital] vehicle (aircraft/etkin-vehicle.toml), flown from the
+    /// circular flight at --altitude that `phugoid orbital` analyses.
     pub file: PathBuf,
+    /// Thrust law of an [orbital] vehicle (T = T0 (V/u0)^(X_u+2) (rho/rho0)^(1-X_r)).
+    #[command(flatten)]
+    pub thrust: super::orbital::ThrustArgs,
     #[command(flatten)]
     pub trim: super::TrimOption,
     #[command(flatten)]
@@ -67,9 +71,10 @@ pub struct SimulateArgs {
     /// (elevator_deg, elevator_rad, throttle, ...), linearly interpolated, added to the trim.
     #[arg(long, value_name = "FILE.csv")]
     pub input_file: Option<PathBuf>,
-    /// Earth model.
-    #[arg(long, value_enum, default_value = "flat")]
-    pub earth: EarthArg,
+    /// Earth model [default: flat; for an [orbital] vehicle, the sphere of the file's
+    /// earth_radius and surface_gravity].
+    #[arg(long, value_enum)]
+    pub earth: Option<EarthArg>,
     /// Length of the run, e.g. 30s, 2min (bare numbers are seconds).
     #[arg(long, allow_hyphen_values = true, default_value = "30s")]
     pub duration: String,
@@ -94,7 +99,8 @@ pub struct SimulateArgs {
     /// Initial longitude.
     #[arg(long, allow_hyphen_values = true)]
     pub longitude: Option<String>,
-    /// Initial altitude above the ellipsoid/ground, e.g. 30000ft (bare: the file's units).
+    /// Initial altitude above the ellipsoid/ground, e.g. 30000ft (bare: the file's units);
+    /// for an [orbital] vehicle, the altitude of its circular flight (required).
     #[arg(long, allow_hyphen_values = true)]
     pub altitude: Option<String>,
     /// Initial velocity relative to the Earth, north,east,down, e.g. "0,1000ft/s,-1000ft/s".
@@ -219,29 +225,29 @@ fn ned(text: &str, what: &str, units: UnitSystem, per_altitude: bool) -> Result<
 }
 
 pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
-    let (ac, request) = args.trim.load(&args.file)?;
+    let (name, text) = super::output::read_input(&args.file)?;
+    if let Some(units) = orbital_only(&name, &text)? {
+        return run_orbital(args, &name, &text, units);
+    }
+    let (ac, request) = args.trim.load_text(&args.file, &name, &text)?;
     if ac.rigid_body.is_none() && ac.nonlinear.is_some() {
+        refuse_thrust_flags(args, "an aircraft")?;
         return run_aircraft(args, &ac, request);
     }
     let Some(rb) = &ac.rigid_body else {
         return Err(Failure::input(format!(
-            "{}: nothing to fly: `phugoid simulate` flies a [rigid_body] vehicle or an \
-             aircraft with a [nonlinear] or derivative model (docs/aircraft-format.md)",
+            "{}: nothing to fly: `phugoid simulate` flies a [rigid_body] vehicle, an \
+             aircraft with a [nonlinear] or derivative model, or an [orbital] vehicle \
+             (docs/aircraft-format.md)",
             args.file.display()
         )));
     };
-    let law = &args.law;
-    if request.is_some()
-        || !args.input.is_empty()
-        || args.input_file.is_some()
-        || !(law.law.is_empty() && law.feedback.is_empty() && law.actuator.is_empty())
-    {
-        return Err(Failure::input(
-            "--trim, --input, --input-file, --law, --feedback and --actuator apply to aircraft \
-             (a nonlinear or derivative model); a [rigid_body] vehicle starts from its \
-             [rigid_body.initial] state",
-        ));
-    }
+    refuse_aircraft_flags(
+        args,
+        request.is_some(),
+        "a [rigid_body] vehicle starts from its [rigid_body.initial] state",
+    )?;
+    refuse_thrust_flags(args, "a [rigid_body] vehicle")?;
     let file_units = ac.units;
     let mut ic = rb.initial.clone().unwrap_or_default();
     initial_overrides(args, &mut ic, file_units)?;
@@ -252,6 +258,109 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         .map_err(|e: SimulateError| Failure::input(e))?;
     let outputs: Vec<&str> = response.outputs.iter().map(|c| c.name.as_str()).collect();
     render(args, &ac.name, &options, &response, &outputs)
+}
+
+/// The file's unit system if it defines an `[orbital]` vehicle and nothing else to fly.
+fn orbital_only(name: &str, text: &str) -> Result<Option<UnitSystem>, Failure> {
+    use phugoid::choice::Choice;
+    let table = phugoid::aircraft::parse_table(name, text).map_err(Failure::of)?;
+    let only = table.contains_key("orbital")
+        && ["rigid_body", "nonlinear", "derivatives", "state_space"]
+            .iter()
+            .all(|k| !table.contains_key(*k));
+    // A missing or bad `units` is reported by the orbital file's parser.
+    let units = table.get("units").and_then(|u| u.as_str());
+    Ok(only.then(|| {
+        units
+            .and_then(UnitSystem::from_name)
+            .unwrap_or(UnitSystem::Si)
+    }))
+}
+
+/// Refuse the flags that only an aircraft (a trim, control inputs, laws) can use.
+fn refuse_aircraft_flags(args: &SimulateArgs, trim: bool, why: &str) -> Result<(), Failure> {
+    let law = &args.law;
+    if trim
+        || !args.input.is_empty()
+        || args.input_file.is_some()
+        || !(law.law.is_empty() && law.feedback.is_empty() && law.actuator.is_empty())
+    {
+        return Err(Failure::input(format!(
+            "--trim, --input, --input-file, --law, --feedback and --actuator apply to aircraft \
+             (a nonlinear or derivative model); {why}"
+        )));
+    }
+    Ok(())
+}
+
+/// Refuse the thrust-law flags, which only an `[orbital]` vehicle uses.
+fn refuse_thrust_flags(args: &SimulateArgs, what: &str) -> Result<(), Failure> {
+    let t = &args.thrust;
+    if t.xu.is_some() || t.xr.is_some() || t.engine.is_some() {
+        return Err(Failure::input(format!(
+            "--xu, --xr and --engine are the thrust law of an [orbital] vehicle, not of {what}"
+        )));
+    }
+    Ok(())
+}
+
+/// Fly an `[orbital]` vehicle (Markopoulos, Mease & Vinh) from its circular flight at
+/// `--altitude` over the file's spherical Earth, with the thrust law of `--engine`,
+/// `--xu`/`--xr` or the file; the other initial-condition flags disturb that equilibrium.
+fn run_orbital(
+    args: &SimulateArgs,
+    name: &str,
+    text: &str,
+    units: UnitSystem,
+) -> Result<String, Failure> {
+    use phugoid::simulate::OrbitalVehicle;
+    refuse_aircraft_flags(
+        args,
+        args.trim.trim.is_some(),
+        "an [orbital] vehicle starts from its circular flight at --altitude",
+    )?;
+    let data = phugoid::orbital::file::parse(name, text).map_err(Failure::of)?;
+    let Some(altitude) = &args.altitude else {
+        return Err(Failure::input(
+            "an [orbital] vehicle needs --altitude: the altitude of its circular flight, e.g. \
+             --altitude 50km",
+        ));
+    };
+    let altitude_m = value(altitude, "--altitude", Dimension::Length, units)?;
+    if matches!(args.earth, Some(EarthArg::Flat | EarthArg::Wgs84)) {
+        return Err(Failure::input(
+            "an [orbital] vehicle flies over the spherical, non-rotating Earth of its file \
+             (earth_radius, surface_gravity): leave out --earth or give --earth sphere",
+        ));
+    }
+    let law = super::orbital::thrust_law(&args.thrust, &data)?;
+    let vehicle = OrbitalVehicle::new(&data, altitude_m, law).map_err(super::orbital::failure)?;
+    let o = vehicle.orbit();
+    eprintln!(
+        "note: circular flight at h = {}: u0 = {:.2} {}, alpha = 0, q0 = {} rad/s, T0/m = {} \
+         m/s^2; thrust T0 (V/u0)^{} (rho/rho0)^{} (X_u = {}, X_r = {})",
+        fmt_si(o.altitude_m, Dimension::Length, units),
+        units.value_from_si(o.speed_m_s, Dimension::Speed),
+        units.symbol(Dimension::Speed),
+        phugoid::units::format_number(o.pitch_rate_rad_s),
+        phugoid::units::format_number(o.thrust_per_mass_m_s2),
+        phugoid::units::format_number(law.x_u + 2.0),
+        phugoid::units::format_number(1.0 - law.x_r),
+        phugoid::units::format_number(law.x_u),
+        phugoid::units::format_number(law.x_r),
+    );
+    let mut ic = vehicle.equilibrium();
+    initial_overrides(args, &mut ic, units)?;
+    let base = SimulationOptions {
+        earth: EarthModel::Sphere(vehicle.earth()),
+        atmosphere: vehicle.atmosphere(),
+        ..Default::default()
+    };
+    let options = run_options(args, units, Some(base))?;
+    let response = simulate::simulate(&vehicle, &ic, &[], &options)
+        .map_err(|e: SimulateError| Failure::input(e))?;
+    let outputs: Vec<&str> = response.outputs.iter().map(|c| c.name.as_str()).collect();
+    render(args, &data.name, &options, &response, &outputs)
 }
 
 /// Fly an aircraft's nonlinear model from a trim (`--trim`, else level flight at the file's
@@ -478,11 +587,14 @@ fn run_options(
     };
     let base = base.unwrap_or_default();
     Ok(SimulationOptions {
+        // The vehicle's own Earth of the kind asked for, else the standard one.
         earth: match (args.earth, base.earth) {
-            (EarthArg::Flat, EarthModel::Flat(f)) => EarthModel::Flat(f),
-            (EarthArg::Flat, _) => EarthModel::Flat(Flat::default()),
-            (EarthArg::Sphere, _) => EarthModel::Sphere(Sphere::default()),
-            (EarthArg::Wgs84, _) => EarthModel::Wgs84(Ellipsoid::WGS84),
+            (None, e) => e,
+            (Some(EarthArg::Flat), EarthModel::Flat(f)) => EarthModel::Flat(f),
+            (Some(EarthArg::Flat), _) => EarthModel::Flat(Flat::default()),
+            (Some(EarthArg::Sphere), EarthModel::Sphere(s)) => EarthModel::Sphere(s),
+            (Some(EarthArg::Sphere), _) => EarthModel::Sphere(Sphere::default()),
+            (Some(EarthArg::Wgs84), _) => EarthModel::Wgs84(Ellipsoid::WGS84),
         },
         wind,
         integrator,

@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use crate::atmosphere::AirModel;
+use crate::atmosphere::{AirModel, AtmosphereModel};
 
 /// Gas constant of air used to complete models that give only ρ and a: R = R*/M₀ (J/(kg·K)).
 const R_AIR: f64 = crate::atmosphere::R_STAR_J_KMOL_K / crate::atmosphere::M0_KG_KMOL;
@@ -42,6 +42,10 @@ pub enum Atmosphere {
     Model(AirModel),
     /// A table (e.g. the air logged by another simulation), linearly interpolated.
     Table(AtmosphereTable),
+    /// One of the standard atmospheres of [`crate::atmosphere::evaluate`] over its whole
+    /// range (USSA 1962 to 700 km, USSA 1976 to 1000 km); where the standard defines no speed
+    /// of sound (above 86 or 90 km) a = (γR*T_M/M₀)^½ from its molecular-scale temperature.
+    Standard(AtmosphereModel),
 }
 
 /// The atmosphere has no data at this altitude.
@@ -121,6 +125,30 @@ impl Atmosphere {
                 })
             }
             Atmosphere::Table(t) => t.at(h),
+            Atmosphere::Standard(model) => standard(*model, h),
         }
     }
+}
+
+/// The air of a standard atmosphere at `h`, with p, T and a completed where the standard gives
+/// only ρ and its molecular-scale temperature.
+fn standard(model: AtmosphereModel, h: f64) -> Result<AirProperties, AirOutOfRange> {
+    use crate::atmosphere::{GAMMA, M0_KG_KMOL, R_STAR_J_KMOL_K};
+    let s = crate::atmosphere::evaluate(model, h).map_err(|e| AirOutOfRange(e.to_string()))?;
+    let (Some(p), Some(t), Some(tm)) = (s.pressure_pa, s.temperature_k, s.molecular_temperature_k)
+    else {
+        return Err(AirOutOfRange(format!(
+            "the {} atmosphere gives the density only; the simulator needs its pressure \
+             and temperature (use ussa1962 or ussa1976)",
+            crate::choice::Choice::name(model)
+        )));
+    };
+    Ok(AirProperties {
+        density_kg_m3: s.density_kg_m3,
+        speed_of_sound_m_s: s
+            .speed_of_sound_m_s
+            .unwrap_or_else(|| (GAMMA * R_STAR_J_KMOL_K * tm / M0_KG_KMOL).sqrt()),
+        pressure_pa: p,
+        temperature_k: t,
+    })
 }

@@ -47,6 +47,7 @@ mod simulate_files;
 mod simulate_law;
 mod simulate_nesc;
 mod simulate_nonlinear;
+mod simulate_orbital;
 mod state_space_outputs;
 mod sweep;
 mod sweep_resume;
