@@ -15,7 +15,7 @@ use super::output::{self, Stream};
 use super::{Failure, choice};
 use phugoid::allocation::{
     self, Allocation, AllocationError, Allocator, Effectiveness, Method, Params, PositionUnit,
-    Problem, RateLimits, Verdict, Workspace,
+    Problem, RateLimits, Termination, Verdict, Workspace,
 };
 use phugoid::choice::Choice;
 use phugoid::report::allocation::{
@@ -77,6 +77,11 @@ pub struct AllocateArgs {
     /// WLS: weight gamma of the moment error against the control size.
     #[arg(long, default_value_t = 1e6, value_parser = super::finite)]
     pub gamma: f64,
+    /// Iteration cap of the iterative methods (wls: active-set changes, default 100; lp:
+    /// simplex pivots and bound flips, default 1000). A demand that reaches it keeps the
+    /// last, admissible iterate, and a warning on stderr counts such demands.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub max_iterations: Option<u32>,
     /// The attainable moment set: volume, vertices, facets (eqs. 13.46-13.58) and the share
     /// of it each method reaches (pinv exactly, the others by Monte Carlo).
     #[arg(long)]
@@ -211,6 +216,10 @@ fn build(args: &AllocateArgs) -> Result<(Allocator, PositionUnit), Failure> {
         ..Default::default()
     };
     params.wls.gamma = args.gamma;
+    if let Some(cap) = args.max_iterations {
+        params.wls.max_iterations = cap as usize;
+        params.lp.max_iterations = cap as usize;
+    }
     Ok((Allocator::new(problem, params).map_err(lib)?, unit))
 }
 
@@ -260,6 +269,19 @@ struct Runner<'a> {
     out: Allocation,
     ws: Workspace,
     framewise: bool,
+    /// Per method: demands that stopped at the iteration cap, at a breakdown, and the first
+    /// demand that did.
+    unconverged: Vec<Unconverged>,
+    /// The demand being allocated (1-based), for the warnings.
+    index: usize,
+}
+
+/// Demands on which one method did not converge.
+#[derive(Default, Clone, Copy)]
+struct Unconverged {
+    cap: usize,
+    breakdown: usize,
+    first: Option<usize>,
 }
 
 impl<'a> Runner<'a> {
@@ -274,7 +296,40 @@ impl<'a> Runner<'a> {
             out: Allocation::new(n, m),
             ws: Workspace::new(n),
             framewise: p.rate.is_some(),
+            unconverged: vec![Unconverged::default(); methods.len()],
+            index: 0,
         }
+    }
+
+    /// One warning per method that stopped short on some demand: how many, why, the first.
+    fn warnings(&self) -> Vec<String> {
+        let caps = &self.alloc.params();
+        self.methods
+            .iter()
+            .zip(&self.unconverged)
+            .filter_map(|(method, u)| {
+                let first = u.first?;
+                let cap = match method {
+                    Method::Wls => caps.wls.max_iterations,
+                    _ => caps.lp.max_iterations,
+                };
+                let mut why = Vec::new();
+                if u.cap > 0 {
+                    why.push(format!("{} at the iteration cap of {cap}", u.cap));
+                }
+                if u.breakdown > 0 {
+                    why.push(format!("{} at a numerical breakdown", u.breakdown));
+                }
+                Some(format!(
+                    "{}: {} demand(s) stopped before optimality ({}), the first at demand \
+                     {first}; their positions are the last admissible iterate (raise \
+                     --max-iterations)",
+                    method.name(),
+                    u.cap + u.breakdown,
+                    why.join(", ")
+                ))
+            })
+            .collect()
     }
 
     /// The rows of one demand (or of a bad input row).
@@ -300,6 +355,15 @@ impl<'a> Runner<'a> {
             });
             match (r, demand) {
                 (Ok(()), Ok(d)) => {
+                    let u = &mut self.unconverged[k];
+                    match self.out.termination {
+                        Termination::Converged => {}
+                        Termination::MaxIterations => u.cap += 1,
+                        Termination::Breakdown => u.breakdown += 1,
+                    }
+                    if self.out.termination != Termination::Converged && u.first.is_none() {
+                        u.first = Some(self.index);
+                    }
                     f(method, Ok((d, &self.out)));
                     self.previous[k].copy_from_slice(&self.out.u);
                 }
@@ -322,6 +386,7 @@ impl<'a> Runner<'a> {
         index: usize,
         demand: Result<Vec<f64>, AllocationError>,
     ) -> (Vec<Vec<Value>>, bool) {
+        self.index = index;
         let p = self.alloc.problem();
         let (m, n) = (p.b.rows, p.b.surfaces_len());
         let mut rows = Vec::with_capacity(self.methods.len());
@@ -363,6 +428,9 @@ pub fn run(
         return Err(Failure::input(
             "nothing to do: give --moment \"l=..., m=..., n=...\", --demands FILE.csv or --ams",
         ));
+    }
+    for w in runner.warnings() {
+        eprintln!("warning: {w}");
     }
     let ams = args
         .ams
@@ -484,6 +552,7 @@ fn stream(
         let demand = parse_row(&fields, order.as_deref(), m, &moments, index);
         if args.format == Format::Csv {
             let mut written = Ok(());
+            runner.index = index;
             let bad = runner.each(&demand, |method, r| {
                 line_buf.clear();
                 csv_line_into(&mut line_buf, index, method, r, m, n);
@@ -523,6 +592,9 @@ fn stream(
         out.write(if first_json { "]\n" } else { "\n]\n" })?;
     }
     out.finish()?;
+    for w in runner.warnings() {
+        eprintln!("warning: {w}");
+    }
     if bad_rows > 0 {
         return Err(Failure::input(format!(
             "{bad_rows} of {index} rows of {name} could not be allocated (see the status column)"

@@ -703,3 +703,67 @@ fn lp_matches_linprog_on_eq_13_40() {
         }
     }
 }
+
+#[test]
+fn an_iteration_cap_reached_is_a_warning_and_the_iterate_stays_admissible() {
+    // Durham eq. 13.40's demand: the LP meets it exactly in 6 pivots and flips (WLS 5
+    // active-set steps); a cap of 3 stops both short. Each such demand is counted in one
+    // warning per method, the positions stay within ±1, and the cap bounds the iterations.
+    let b = "[[0.6294,0.8268,-0.4430,0.9298,0.9143],[0.8116,0.2647,0.0938,-0.6848,-0.0292],[-0.7460,-0.8049,0.9150,0.9412,0.6006]]";
+    let cli = |cap: Option<&str>| {
+        let mut args = vec![
+            "allocate",
+            "--matrix",
+            b,
+            "--limits",
+            "-1..1",
+            "--position-unit",
+            "none",
+            "--moment",
+            "l=2.8573, m=0.4560, n=0.9058",
+            "--moment",
+            "4,1,-2",
+            "--method",
+            "wls,lp",
+            "--format",
+            "csv",
+        ];
+        if let Some(c) = cap {
+            args.extend(["--max-iterations", c]);
+        }
+        run(&args)
+    };
+    let (code, out, err) = cli(Some("3"));
+    assert_eq!(code, 0, "{err}");
+    for method in ["wls", "lp"] {
+        let line = format!(
+            "warning: {method}: 2 demand(s) stopped before optimality (2 at the iteration cap \
+             of 3), the first at demand 1"
+        );
+        assert!(err.contains(&line), "{err}");
+    }
+    let header: Vec<&str> = out.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    for row in out.lines().skip(1) {
+        let r: Vec<&str> = row.split(',').collect();
+        assert!(r[col("iterations")].parse::<usize>().unwrap() <= 3, "{row}");
+        assert_eq!(r[col("admissible")], "true", "{row}");
+        if r[1] == "lp" {
+            assert_eq!(r[col("reached")], "false", "{row}");
+        }
+        for u in ["u1", "u2", "u3", "u4", "u5"] {
+            assert!(r[col(u)].parse::<f64>().unwrap().abs() <= 1.0, "{row}");
+        }
+    }
+    // The default caps (100, 1000): no warning, and the LP meets the attainable demand.
+    let (code, out, err) = cli(None);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
+    let lp = out.lines().find(|l| l.starts_with("1,lp,")).unwrap();
+    let lp: Vec<&str> = lp.split(',').collect();
+    assert_eq!(lp[col("reached")], "true");
+    assert_eq!(lp[col("iterations")], "6");
+    // A cap of 0 is a usage error.
+    let (code, _, err) = cli(Some("0"));
+    assert_eq!(code, 2, "{err}");
+}
