@@ -97,12 +97,22 @@ fn closed_loop_steps_do_not_allocate() {
     )
     .unwrap();
     let law = Law {
-        feedback: vec![Feedback {
-            input: "elevator".into(),
-            output: "q".into(),
-            gain: 0.222,
-            filter: Some(Filter::washout(1.0)),
-        }],
+        feedback: vec![
+            Feedback {
+                input: "elevator".into(),
+                output: "q".into(),
+                gain: 0.222,
+                filter: Some(Filter::washout(1.0)),
+            },
+            // The load factor needs the loads at the deflections: a second evaluation of
+            // the commands, still on the stack.
+            Feedback {
+                input: "elevator".into(),
+                output: "nz".into(),
+                gain: 0.01,
+                filter: None,
+            },
+        ],
         actuators: vec![Actuator {
             input: "elevator".into(),
             time_constant: 0.05,
@@ -130,7 +140,11 @@ fn closed_loop_steps_do_not_allocate() {
     };
     let b = body(1.0);
     let mut x0 = b.initial_state(&ic).unwrap();
-    nl.set_reference(&b.kinematics(0.0, &x0).unwrap());
+    let mut dx = vec![0.0; x0.len()];
+    let loads = b
+        .derivative_and_loads(0.0, &x0, &t.controls, &mut dx)
+        .unwrap();
+    nl.set_reference(&b.kinematics(0.0, &x0).unwrap(), &loads, b.mass().mass_kg);
     x0.extend(nl.initial_states(&t.controls));
     let sys = ClosedLoopSystem::new(body(1.0), Some(&nl), &t.controls);
     for integrator in [

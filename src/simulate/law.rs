@@ -7,7 +7,13 @@
 //!   (angles in rad, rates in rad/s, speeds and heights in the run's unit system):
 //!   y = y(x) − y(x_trim). The measured signals are the states of the linear models
 //!   (`u`, `v`, `w` air-relative body velocities, `p`, `q`, `r`, `phi`, `theta`, `psi`, `h`)
-//!   and `alpha`, `beta`, `gamma` (flight-path angle from the NED velocity) and `hdot`.
+//!   and `alpha`, `beta`, `gamma` (flight-path angle from the NED velocity), `hdot` and
+//!   `nz`, the normal load factor −F_z/(m g₀) of the aerodynamic and propulsive force in
+//!   the stability axes of the reference (the body axes turned by the trim's α: the
+//!   specific force normal to the trim flight path at the c.g., in g, of which the linear
+//!   models' `nz`, (V q − ẇ)/g − sin γ θ, is the linearization). The load factor depends on
+//!   the deflections, so an `nz` path must reach the surfaces through actuators: a static
+//!   one would be an algebraic loop.
 //! * Commands are totals: u_cmd = u_trim + H (Δr + Σ k F(s) y), with Δr the pilot's input
 //!   (the schedule's increment on the trim controls) and H = (I − G)⁻¹ the interconnects.
 //! * An actuator's state is the actual (total) deflection: ẋ_a = (u_cmd − x_a)/τ, the rate
@@ -22,6 +28,7 @@
 use serde::Serialize;
 
 use super::rigid_body::{Kinematics, MAX_CONTROLS};
+use super::vehicle::Loads;
 use crate::control::{ActuatorLimits, ControlError, Law};
 use crate::units::{FOOT, UnitSystem};
 
@@ -61,10 +68,13 @@ pub enum Measured {
     Gamma,
     /// Rate of climb.
     Hdot,
+    /// Normal load factor at the c.g. in the reference's stability axes, −F_z/(m g₀) (g).
+    Nz,
 }
 
 /// The names [`Measured::from_name`] knows, for messages.
-pub const MEASURED_NAMES: &str = "u, v, w, p, q, r, phi, theta, psi, h, alpha, beta, gamma, hdot";
+pub const MEASURED_NAMES: &str =
+    "u, v, w, p, q, r, phi, theta, psi, h, alpha, beta, gamma, hdot, nz";
 
 impl Measured {
     /// The signal named as in the linear models (`q`, `alpha`, `gamma`, …).
@@ -84,12 +94,14 @@ impl Measured {
             "beta" => Measured::Beta,
             "gamma" => Measured::Gamma,
             "hdot" => Measured::Hdot,
+            "nz" => Measured::Nz,
             _ => return None,
         })
     }
 
-    /// The value at `k` in SI (m, m/s, rad, rad/s).
-    pub fn si(self, k: &Kinematics) -> f64 {
+    /// The value at `k` in SI (m, m/s, rad, rad/s; g for the load factor, which is `nz`:
+    /// it needs the loads, not only the kinematics).
+    pub fn si(self, k: &Kinematics, nz: f64) -> f64 {
         let vb = k.air.velocity_air_body_m_s;
         let w = k.air.rates_rad_s;
         let v = k.velocity_ned_m_s;
@@ -115,6 +127,7 @@ impl Measured {
                 }
             }
             Measured::Hdot => -v.z,
+            Measured::Nz => nz,
         }
     }
 
@@ -178,6 +191,8 @@ pub struct NonlinearLaw {
     /// H = (I − G)⁻¹, row-major m×m.
     pub(super) gear: Vec<f64>,
     n_filter: usize,
+    /// The reference's angle of attack, which turns body axes into its stability axes.
+    alpha_ref_rad: f64,
 }
 
 fn invalid(message: String) -> ControlError {
@@ -304,20 +319,51 @@ impl NonlinearLaw {
         for p in &mut paths {
             p.offset += actuators.len();
         }
+        // An `nz` path reaching an input that has no actuator (itself or through the
+        // interconnects) is an algebraic loop: the load factor depends on that deflection.
+        for p in paths.iter().filter(|p| p.measured == Measured::Nz) {
+            if let Some(i) =
+                (0..m).find(|&i| actuated[i].is_none() && h[(i, p.input)].abs() > 1e-12)
+            {
+                return Err(invalid(format!(
+                    "`nz` fed back to `{}` reaches `{}`, which has no actuator: the load factor \
+                     depends on that deflection, an algebraic loop the simulation does not \
+                     solve; give `{}` an actuator (e.g. --actuator {}=0.05s)",
+                    controls[p.input], controls[i], controls[i], controls[i]
+                )));
+            }
+        }
         Ok(NonlinearLaw {
             paths,
             actuators,
             actuated,
             gear: (0..m * m).map(|k| h[(k / m, k % m)]).collect(),
             n_filter,
+            alpha_ref_rad: 0.0,
         })
     }
 
-    /// Measure every path's reference value at `k` (the trim): y is then y(x) − y(trim).
-    pub fn set_reference(&mut self, k: &Kinematics) {
+    /// Measure every path's reference value at `k` with the vehicle's `loads` there (the
+    /// trim) on a vehicle of `mass_kg`: y is then y(x) − y(trim).
+    pub fn set_reference(&mut self, k: &Kinematics, loads: &Loads, mass_kg: f64) {
+        self.alpha_ref_rad = k.air.alpha_rad;
+        let nz = self.load_factor(loads, mass_kg);
         for p in &mut self.paths {
-            p.reference = p.scale * p.measured.si(k);
+            p.reference = p.scale * p.measured.si(k, nz);
         }
+    }
+
+    /// The normal load factor of `loads` on a vehicle of `mass_kg`, in the stability axes
+    /// of the reference: −(F_z cos α_ref − F_x sin α_ref)/(m g₀).
+    pub fn load_factor(&self, loads: &Loads, mass_kg: f64) -> f64 {
+        let f = &loads.force_body_n;
+        let (s, c) = self.alpha_ref_rad.sin_cos();
+        -(f.z * c - f.x * s) / (mass_kg * crate::units::G0)
+    }
+
+    /// Whether a path measures the load factor (which needs the loads at the deflections).
+    pub fn measures_nz(&self) -> bool {
+        self.paths.iter().any(|p| p.measured == Measured::Nz)
     }
 
     /// Number of law states (actuators, then filter states).
@@ -405,17 +451,49 @@ mod tests {
     #[test]
     fn unknown_names_are_input_errors_naming_them() {
         let law = Law {
-            feedback: vec![path("elevator", "nz")],
+            feedback: vec![path("elevator", "n_z")],
             ..Default::default()
         };
         let e = NonlinearLaw::new(&[law], &names(), UnitSystem::Si).unwrap_err();
-        assert!(matches!(e, ControlError::UnknownOutput { ref name, .. } if name == "nz"));
+        assert!(matches!(e, ControlError::UnknownOutput { ref name, .. } if name == "n_z"));
         let law = Law {
             feedback: vec![path("rudder", "q")],
             ..Default::default()
         };
         let e = NonlinearLaw::new(&[law], &names(), UnitSystem::Si).unwrap_err();
         assert!(e.to_string().contains("`rudder`"), "{e}");
+    }
+
+    #[test]
+    fn load_factor_feedback_needs_an_actuator_on_every_surface_it_reaches() {
+        let nz = || Law {
+            feedback: vec![path("elevator", "nz")],
+            ..Default::default()
+        };
+        let e = NonlinearLaw::new(&[nz()], &names(), UnitSystem::Si).unwrap_err();
+        assert!(e.to_string().contains("algebraic loop"), "{e}");
+        let with_actuator = Law {
+            actuators: vec![actuator("elevator")],
+            ..nz()
+        };
+        let nl = NonlinearLaw::new(
+            std::slice::from_ref(&with_actuator),
+            &names(),
+            UnitSystem::Si,
+        )
+        .unwrap();
+        assert!(nl.measures_nz());
+        // Geared on to the throttle, which has no actuator: refused, naming it.
+        let geared = Law {
+            interconnects: vec![crate::control::Interconnect {
+                input: "throttle".into(),
+                from: "elevator".into(),
+                gain: 0.5,
+            }],
+            ..with_actuator
+        };
+        let e = NonlinearLaw::new(&[geared], &names(), UnitSystem::Si).unwrap_err();
+        assert!(e.to_string().contains("reaches `throttle`"), "{e}");
     }
 
     #[test]

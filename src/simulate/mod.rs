@@ -216,7 +216,11 @@ pub fn simulate_closed_loop<V: Vehicle + ?Sized>(
             let k = first
                 .kinematics(0.0, &x_ref)
                 .map_err(|e| SetupError::Reference(e.message))?;
-            l.set_reference(&k);
+            let mut dx = vec![0.0; x_ref.len()];
+            let loads = first
+                .derivative_and_loads(0.0, &x_ref, &schedule.base, &mut dx)
+                .map_err(|e| SetupError::Reference(e.message))?;
+            l.set_reference(&k, &loads, first.mass().mass_kg);
             x0.extend(l.initial_states(&schedule.base));
             Some(l)
         }

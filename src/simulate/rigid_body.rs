@@ -467,9 +467,20 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
         u: &[f64],
         dx: &mut [f64],
     ) -> Result<(), ModelStop> {
+        self.derivative_and_loads(t, x, u, dx).map(|_| ())
+    }
+
+    /// [`Self::derivative_with`], returning the vehicle's loads.
+    pub fn derivative_and_loads(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        dx: &mut [f64],
+    ) -> Result<Loads, ModelStop> {
         let c = self.core(t, x)?;
         let (rigid, vehicle_rates) = dx.split_at_mut(N_RIGID);
-        let (air, _, accel, wdot) = self.loads_and_accelerations(&c, x, u, vehicle_rates)?;
+        let (air, loads, accel, wdot) = self.loads_and_accelerations(&c, x, u, vehicle_rates)?;
         let w = air.rates_rad_s;
         let q = EulerParameters::new(x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]);
         let qdot = q.rates(&w);
@@ -487,7 +498,7 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
                 format!("the state derivative is not finite at t = {t} s"),
             ));
         }
-        Ok(())
+        Ok(loads)
     }
 
     /// [`Self::snapshot`] with the controls `u` (SI) instead of the system's own.

@@ -115,9 +115,30 @@ fn ctx(t: &Trim) -> OutputContext {
     }
 }
 
-/// The linear closed loop: `law` around the full linearization at the trim (SI).
+/// T with x_s = T x: the body-axis (u, w) of the full linearization turned by the trim's α
+/// into the trim's stability axes, where w_s/V is the perturbation of α exactly (the derived
+/// outputs α, γ, n_z read a w state so: in body axes they would miss the −w₀ Δu/V² term).
+fn to_stability(t: &Trim, n: usize) -> DMatrix<f64> {
+    let (s, c) = t.state[dynamics::W].atan2(t.state[dynamics::U]).sin_cos();
+    let mut tm = DMatrix::<f64>::identity(n, n);
+    let (u, w) = (dynamics::U, dynamics::W);
+    tm[(u, u)] = c;
+    tm[(u, w)] = s;
+    tm[(w, u)] = -s;
+    tm[(w, w)] = c;
+    tm
+}
+
+/// The linear closed loop: `law` around the full linearization at the trim (SI), its
+/// (u, w) in the trim's stability axes ([`to_stability`]).
 fn linear_loop(m: &NonlinearModel, t: &Trim, law: &Law) -> StateSpace {
-    let full = linearize(m, &t.state, &t.controls).unwrap().full;
+    let mut full = linearize(m, &t.state, &t.controls).unwrap().full;
+    let n = full.a.nrows();
+    let tm = to_stability(t, n);
+    let back = tm.transpose();
+    assert!(full.outputs.is_empty());
+    full.a = &tm * &full.a * &back;
+    full.b = &tm * &full.b;
     close_loop(&full, law, &ctx(t)).unwrap()
 }
 
@@ -158,10 +179,12 @@ fn linear_doublet(
     let gamma: DVector<f64> = e.view((0, n), (n, 1)).column(0).into_owned();
     let mut x = DVector::<f64>::zeros(n);
     let mut out = vec![[0.0; 3]];
+    let back = to_stability(t, dynamics::N_RIGID).transpose();
     for k in 1..times.len() {
         assert!((times[k] - times[k - 1] - h).abs() < 1e-9);
         x = &phi * x + &gamma * input(0.5 * (times[k - 1] + times[k]));
-        let alpha = (u0 * x[dynamics::W] - w0 * x[dynamics::U]) / v2;
+        let body = &back * x.rows(0, dynamics::N_RIGID);
+        let alpha = (u0 * body[dynamics::W] - w0 * body[dynamics::U]) / v2;
         out.push([alpha, x[dynamics::Q], x[act]]);
     }
     out
@@ -562,19 +585,20 @@ fn cli_refuses_a_law_with_an_unknown_output_or_input() {
         assert_eq!(code, 2, "{law}: {err}");
         assert!(err.contains(&format!("`{name}`")), "{err}");
     }
-    // An output the linear models have but the nonlinear run does not measure.
+    // An output the nonlinear run does not measure (nor, without a pilot station, the
+    // linear models the law is first checked on).
     let (code, _, err) = run(&[
         "simulate",
         "aircraft/a4-skyhawk.toml",
         "--feedback",
-        "elevator = 0.1*nz",
+        "elevator = 0.1*nz_pilot",
         "--actuator",
         "elevator=0.05s",
         "--duration",
         "1s",
     ]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("`nz`") && err.contains("measures"), "{err}");
+    assert!(err.contains("`nz_pilot`"), "{err}");
     // An actuator limit that is not one.
     let (code, _, err) = run(&[
         "simulate",
@@ -697,4 +721,54 @@ fn cli_plots_the_run() {
         before
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// elevator += k n_z through an actuator 1/(τ s + 1): the normal-acceleration loop of the
+/// g-command family, measured as the accelerometer's specific force at the c.g.
+fn load_factor_law(k: f64, tau: f64) -> Law {
+    Law {
+        feedback: vec![Feedback {
+            input: "elevator".into(),
+            output: "nz".into(),
+            gain: k,
+            filter: None,
+        }],
+        ..damper(0.0, tau, ActuatorLimits::default())
+    }
+}
+
+#[test]
+fn load_factor_feedback_matches_the_linear_closed_loop_to_second_order() {
+    // The linear models' n_z = (V q − ẇ)/g − sin γ θ (with its D term from Z_δe) is the
+    // linearization of the simulator's −F_z/(m g₀): with 0.05 rad/g on the A-4 and F-16
+    // elevators (through a 0.05 s actuator) the nonlinear closed loop approaches the linear
+    // one to second order. The loop moves the short period (A-4: −1.169 ± 3.058i open loop),
+    // so a law that ignored n_z would leave a first-order difference.
+    let law = load_factor_law(0.05, 0.05);
+    let (m, t) = a4();
+    let cl = linear_loop(&m, &t, &law);
+    let open = linear_loop(&m, &t, &damper(0.0, 0.05, ActuatorLimits::default()));
+    let (sp, sp0) = (short_period(&cl), short_period(&open));
+    assert!((sp - sp0).norm() > 0.3, "{sp} vs {sp0}");
+    second_order(&m, &t, &law, 0.5f64.to_radians(), 10.0);
+    let (m, t) = f16();
+    second_order(&m, &t, &law, 0.5f64.to_radians(), 6.0);
+}
+
+#[test]
+fn load_factor_feedback_without_an_actuator_is_refused_as_an_algebraic_loop() {
+    let a4 = repo_path("aircraft/a4-skyhawk.toml");
+    let (code, _, err) = run(&[
+        "simulate",
+        a4.to_str().unwrap(),
+        "--feedback",
+        "elevator = 0.05*nz",
+        "--duration",
+        "1s",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("algebraic loop") && err.contains("--actuator elevator=0.05s"),
+        "{err}"
+    );
 }
