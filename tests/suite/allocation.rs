@@ -382,12 +382,15 @@ fn allocate_into_allocates_nothing_per_demand() {
     }
 }
 
+/// B of Durham eq. 13.40 as `--matrix` takes it.
+const B_13_40: &str = "[[0.6294,0.8268,-0.4430,0.9298,0.9143],[0.8116,0.2647,0.0938,-0.6848,-0.0292],[-0.7460,-0.8049,0.9150,0.9412,0.6006]]";
+
 #[test]
 fn cli_reproduces_eq_13_40() {
     let (code, out, err) = run(&[
         "allocate",
         "--matrix",
-        "[[0.6294,0.8268,-0.4430,0.9298,0.9143],[0.8116,0.2647,0.0938,-0.6848,-0.0292],[-0.7460,-0.8049,0.9150,0.9412,0.6006]]",
+        B_13_40,
         "--limits",
         "-1..1",
         "--position-unit",
@@ -709,12 +712,11 @@ fn an_iteration_cap_reached_is_a_warning_and_the_iterate_stays_admissible() {
     // Durham eq. 13.40's demand: the LP meets it exactly in 6 pivots and flips (WLS 5
     // active-set steps); a cap of 3 stops both short. Each such demand is counted in one
     // warning per method, the positions stay within ±1, and the cap bounds the iterations.
-    let b = "[[0.6294,0.8268,-0.4430,0.9298,0.9143],[0.8116,0.2647,0.0938,-0.6848,-0.0292],[-0.7460,-0.8049,0.9150,0.9412,0.6006]]";
     let cli = |cap: Option<&str>| {
         let mut args = vec![
             "allocate",
             "--matrix",
-            b,
+            B_13_40,
             "--limits",
             "-1..1",
             "--position-unit",

@@ -23,6 +23,16 @@ fn fly(law: ThrustLaw, du: f64, duration_s: f64, dt: f64) -> TimeResponse {
     let v = OrbitalVehicle::new(&etkin(), ALTITUDE_M, law).unwrap();
     let mut ic = v.equilibrium();
     ic.velocity_ned_m_s[1] *= 1.0 + du;
+    fly_from(&v, &ic, duration_s, dt)
+}
+
+/// Fly `v` from `ic` over its sphere, DOPRI5 at rtol 1e-11, output every `dt` s.
+fn fly_from(
+    v: &OrbitalVehicle,
+    ic: &simulate::InitialCondition,
+    duration_s: f64,
+    dt: f64,
+) -> TimeResponse {
     let options = SimulationOptions {
         earth: EarthModel::Sphere(v.earth()),
         atmosphere: v.atmosphere(),
@@ -37,7 +47,7 @@ fn fly(law: ThrustLaw, du: f64, duration_s: f64, dt: f64) -> TimeResponse {
         units: UnitSystem::Si,
         ..Default::default()
     };
-    let r = simulate::simulate(&v, &ic, &[], &options).unwrap();
+    let r = simulate::simulate(v, ic, &[], &options).unwrap();
     assert!(r.termination.reached_end(), "{:?}", r.termination);
     r
 }
@@ -190,20 +200,7 @@ fn the_cli_flies_the_orbital_vehicle_over_its_sphere_and_agrees_with_the_library
     let v = OrbitalVehicle::new(&etkin(), ALTITUDE_M, ThrustLaw::ROCKET).unwrap();
     let mut ic = v.equilibrium();
     ic.velocity_ned_m_s[1] = 5403.91;
-    let options = SimulationOptions {
-        earth: EarthModel::Sphere(v.earth()),
-        atmosphere: v.atmosphere(),
-        integrator: Integrator::Dopri5(Dopri5Options {
-            rtol: 1e-11,
-            atol: 1e-9,
-            ..Default::default()
-        }),
-        duration_s: 300.0,
-        output_interval_s: 100.0,
-        units: UnitSystem::Si,
-        ..Default::default()
-    };
-    let r = simulate::simulate(&v, &ic, &[], &options).unwrap();
+    let r = fly_from(&v, &ic, 300.0, 100.0);
     let rows: Vec<Vec<f64>> = out
         .lines()
         .skip(1)
