@@ -216,10 +216,15 @@ pub fn simulate_closed_loop<V: Vehicle + ?Sized>(
             let k = first
                 .kinematics(0.0, &x_ref)
                 .map_err(|e| SetupError::Reference(e.message))?;
-            let mut dx = vec![0.0; x_ref.len()];
-            let loads = first
-                .derivative_and_loads(0.0, &x_ref, &schedule.base, &mut dx)
-                .map_err(|e| SetupError::Reference(e.message))?;
+            // The loads only for a load-factor path (the trim's own n_z).
+            let loads = if l.measures_nz() {
+                let mut dx = vec![0.0; x_ref.len()];
+                first
+                    .derivative_and_loads(0.0, &x_ref, &schedule.base, &mut dx)
+                    .map_err(|e| SetupError::Reference(e.message))?
+            } else {
+                Loads::default()
+            };
             l.set_reference(&k, &loads, first.mass().mass_kg);
             x0.extend(l.initial_states(&schedule.base));
             Some(l)
