@@ -60,6 +60,7 @@ mod trim_cli;
 mod trim_domain;
 mod trim_durham;
 mod trim_f16;
+mod trim_solver;
 mod trim_spec;
 mod trim_tables;
 mod user_guide;

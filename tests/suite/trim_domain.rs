@@ -402,3 +402,75 @@ fn a_table_engine_beyond_its_breakpoints_is_flagged() {
         }]
     );
 }
+
+/// The Stevens–Lewis engine's three thrust tables are checked as the engine's own (not
+/// only as tables of the aerodynamic build-up): the F-16 at Mach 1.791 (2000 ft/s at sea
+/// level, beyond the tables' Mach 1.0) with the thrust tables removed from the build-up,
+/// as for a derivative model with this engine. One warning, the tables in the engine's
+/// order idle, military, maximum.
+#[test]
+fn a_stevens_lewis_engine_beyond_its_breakpoints_is_flagged() {
+    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
+        .unwrap()
+        .nonlinear
+        .unwrap();
+    let t = trim::trim(&model, &TrimSpec::level(2000.0 * FOOT, 0.0)).unwrap();
+    let mut engine_only = model.clone();
+    let phugoid::aero::AeroModel::BuildUp(b) = &mut engine_only.aero else {
+        panic!("the F-16 aerodynamics are a build-up")
+    };
+    b.tables.retain(|t| !t.table.name.starts_with("thrust"));
+    assert_eq!(
+        trim::domain::check(&engine_only, &t),
+        vec![TrimWarning::OutsideTable {
+            tables: vec![
+                "thrust_idle".into(),
+                "thrust_mil".into(),
+                "thrust_max".into()
+            ],
+            input: "mach".into(),
+            value: t.mach,
+            low: 0.0,
+            high: 1.0,
+        }]
+    );
+}
+
+/// A control feeding a table through a scale is named with the unit the scale stands for:
+/// 180/π to within 1e-9 of itself (e.g. a degree factor computed with round-off, here
+/// 180/π (1 + 1e-10)) is degrees; any other factor (here 100) is written out. The F-16's
+/// elevator at 24.5°, beyond CX and Cm's ±24° (and ±24 × 100/(180/π) in the other unit).
+#[test]
+fn a_control_s_table_scale_is_named_as_degrees_only_when_it_is_one() {
+    use phugoid::aero::buildup::Var;
+    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
+        .unwrap()
+        .nonlinear
+        .unwrap();
+    let mut t = trim::trim(&model, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
+    t.controls[1] = 24.5f64.to_radians();
+    let with_scale = |factor: f64| {
+        let mut m = model.clone();
+        let phugoid::aero::AeroModel::BuildUp(b) = &mut m.aero else {
+            panic!("the F-16 aerodynamics are a build-up")
+        };
+        for bound in &mut b.tables {
+            for var in &mut bound.inputs {
+                if let Var::Control { index: 1, scale } = var {
+                    *scale = factor;
+                }
+            }
+        }
+        let names: Vec<String> = trim::domain::check(&m, &t)
+            .into_iter()
+            .map(|w| match w {
+                TrimWarning::OutsideTable { input, .. } => input,
+                other => panic!("{other:?}"),
+            })
+            .collect();
+        names
+    };
+    let degrees = 1f64.to_degrees() * (1.0 + 1e-10);
+    assert_eq!(with_scale(degrees), ["elevator (deg)"]);
+    assert_eq!(with_scale(100.0), ["100 × elevator"]);
+}
