@@ -6,7 +6,7 @@
 
 use phugoid::aircraft::{self, DerivativeAircraft, Model};
 use phugoid::dynamics::{self, NonlinearModel};
-use phugoid::trim::{self, TrimError, TrimSpec, Variable};
+use phugoid::trim::{self, Maneuver, TrimError, TrimSpec, Variable};
 use phugoid::units::{FOOT, POUND_FORCE};
 
 use crate::common::repo_path;
@@ -114,11 +114,12 @@ fn twin_engine() -> (DerivativeAircraft, NonlinearModel) {
 /// starting guess, in their units, and the variables at a limit. Durham's twin-engine
 /// airplane at its reference speed and altitude with θ = 0 held and the airspeed free
 /// instead; the aileron held at an upper limit δa = −0.03 rad and the rudder at a lower limit
-/// δr = 0.02 rad (limits that exclude zero), the rest starting at zero. The starting guesses
+/// δr = 0.02 rad (limits that exclude zero), the elevator at δe = −0.01 rad below an upper
+/// limit of −0.001 rad, the rest starting at zero. The starting guesses
 /// differ only in α (0.05, 0.2, 0, 0.45, 0.7, −0.1 rad); the best is α = 0, where
 /// the ẇ residual is −g C_Lα α/C_W smaller than at any other by ≥ 0.8 g. There, by hand with
 /// the linear derivatives (stability axes = body axes at α = 0, no rates):
-///   v̇ = q̄S C_yδr δr/m,  ẇ = g (1 − C_L,Ref/C_W)  (Z = −L),
+///   v̇ = q̄S C_yδr δr/m,  ẇ = g (1 − (C_L,Ref + C_Lδe δe)/C_W)  (Z = −L),
 ///   [I_xx −I_xz; −I_xz I_zz] (ṗ, ṙ) = q̄Sb (C_ℓδa δa + C_ℓδr δr, C_nδa δa + C_nδr δr).
 #[test]
 fn a_failed_trim_reports_its_best_start_s_residuals_in_their_units_and_its_limits() {
@@ -128,6 +129,10 @@ fn a_failed_trim_reports_its_best_start_s_residuals_in_their_units_and_its_limit
     m.controls[2].default = da;
     m.controls[3].min = Some(dr);
     m.controls[3].default = dr;
+    // The elevator below a negative upper limit, not at it.
+    let de = -0.01;
+    m.controls[1].max = Some(-0.001);
+    m.controls[1].default = de;
     let r = &ac.reference;
     let mut spec = TrimSpec::level(r.airspeed_m_s, r.altitude_m);
     spec.overrides
@@ -148,7 +153,7 @@ fn a_failed_trim_reports_its_best_start_s_residuals_in_their_units_and_its_limit
     let det = b.ixx_kg_m2 * b.izz_kg_m2 - b.ixz_kg_m2 * b.ixz_kg_m2;
     let expected = [
         ("v_dot", "m/s^2", qs * (d.cy_dl * da + d.cy_dn * dr) / b.mass_kg),
-        ("w_dot", "m/s^2", g * (1.0 - r.cl / cw)),
+        ("w_dot", "m/s^2", g * (1.0 - (r.cl + d.cl_dm * de) / cw)),
         ("p_dot", "rad/s^2", (b.izz_kg_m2 * roll + b.ixz_kg_m2 * yaw) / det),
         ("r_dot", "rad/s^2", (b.ixz_kg_m2 * roll + b.ixx_kg_m2 * yaw) / det),
     ];
@@ -225,4 +230,68 @@ fn too_many_free_variables_are_refused_with_the_hint_to_fix_some() {
         }
         other => panic!("expected a count error, got {other:?}"),
     }
+}
+
+/// Every starting guess of a climb lies on its flight path: θ = α₀ + γ with β = φ = 0
+/// gives ḣ = V sin(θ − α) = V sin γ, so the flight-path residual ḣ/V − sin γ of a trim that
+/// cannot start is zero to round-off whichever guess is best (the twin-engine airplane at
+/// γ = 3°).
+#[test]
+fn every_starting_guess_of_a_climb_is_on_its_flight_path() {
+    let (ac, m) = twin_engine();
+    let r = &ac.reference;
+    let mut spec = TrimSpec::level(r.airspeed_m_s, r.altitude_m);
+    spec.gamma_rad = Some(3f64.to_radians());
+    spec.solver.max_iterations = 0;
+    let Err(TrimError::NotConverged(f)) = trim::trim(&m, &spec) else {
+        panic!("a trim with no iterations fails")
+    };
+    let res = f.residuals.iter().find(|x| x.equation == "flight_path").unwrap();
+    assert!(res.value.abs() < 1e-12, "{}", res.value);
+}
+
+/// A push-over to n = −1 starts from the negative angle of attack of the guesses
+/// (α₀ = −0.1 rad): the twin-engine airplane's trim needs α = (n C_W − C_L,Ref)/C_Lα =
+/// −0.123 rad, and at a trim that cannot start the best guess is the nearest, −0.1 (its
+/// scaled residuals about 0.8 against at least 2.8 at α₀ = 0, the next). There, with
+/// C_Lq = C_Dq = C_Lα̇ = 0, δe = 0, β = 0, θ₀ = α₀ and the pull-up rate's starting guess
+/// q₀ = g (n − 1)/V (m V q = (n − 1) W at the bottom of a loop): L/W − n =
+/// (C_L,Ref + C_Lα α₀)/C_W + 1, and ẇ = q₀ V cos α₀ + q̄S (−C_D sin α₀ − C_L cos α₀)/m +
+/// g cos θ₀ (the body z force equation with p = 0, the thrust on the body x axis).
+#[test]
+fn a_push_over_starts_from_the_negative_angle_of_attack() {
+    let (ac, m) = twin_engine();
+    let r = &ac.reference;
+    let d = &ac.derivatives;
+    let mut spec = TrimSpec::level(r.airspeed_m_s, r.altitude_m);
+    spec.maneuver = Maneuver::PullUp;
+    spec.load_factor = Some(-1.0);
+    spec.solver.max_iterations = 0;
+    let Err(TrimError::NotConverged(f)) = trim::trim(&m, &spec) else {
+        panic!("a trim with no iterations fails")
+    };
+    let qs = r.dynamic_pressure_pa() * ac.geometry.wing_area_m2;
+    let cw = m.body.mass_kg * m.body.gravity_m_s2 / qs;
+    assert_eq!((d.cl_q, d.cl_alpha_dot), (0.0, 0.0));
+    let trim_alpha = (-cw - r.cl) / d.cl_alpha;
+    assert!((trim_alpha + 0.123).abs() < 1e-3, "{trim_alpha}");
+    let by_hand = (r.cl + d.cl_alpha * -0.1) / cw + 1.0;
+    let res = f.residuals.iter().find(|x| x.equation == "load_factor").unwrap();
+    assert!(
+        (res.value - by_hand).abs() < 1e-9 * by_hand.abs(),
+        "{} vs {by_hand}",
+        res.value
+    );
+    assert_eq!((d.cd_q, ac.geometry.thrust_angle_rad), (0.0, 0.0));
+    let (a0, n, v, g) = (-0.1f64, -1.0, r.airspeed_m_s, m.body.gravity_m_s2);
+    let (cl, cd) = (r.cl + d.cl_alpha * a0, r.cd + d.cd_alpha * a0);
+    let q0 = g * (n - 1.0) / v;
+    let w_dot = q0 * v * a0.cos() + qs * (-cd * a0.sin() - cl * a0.cos()) / m.body.mass_kg
+        + g * a0.cos();
+    let res = f.residuals.iter().find(|x| x.equation == "w_dot").unwrap();
+    assert!(
+        (res.value - w_dot).abs() < 1e-9 * w_dot.abs(),
+        "{} vs {w_dot}",
+        res.value
+    );
 }
