@@ -461,14 +461,13 @@ fn a_control_s_table_scale_is_named_as_degrees_only_when_it_is_one() {
                 }
             }
         }
-        let names: Vec<String> = trim::domain::check(&m, &t)
+        trim::domain::check(&m, &t)
             .into_iter()
             .map(|w| match w {
                 TrimWarning::OutsideTable { input, .. } => input,
                 other => panic!("{other:?}"),
             })
-            .collect();
-        names
+            .collect::<Vec<String>>()
     };
     let degrees = 1f64.to_degrees() * (1.0 + 1e-10);
     assert_eq!(with_scale(degrees), ["elevator (deg)"]);

@@ -70,7 +70,11 @@ fn each_lagged_engine_holds_the_steady_power_of_its_throttle() {
     let t = trim::trim(&m, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
     let (pow, thrust_lbf) = f100_at_sea_level(t.controls[0], t.mach);
     for k in [dynamics::N_RIGID, dynamics::N_RIGID + 1] {
-        assert!((t.state[k] - pow).abs() < 1e-12 * pow, "state {k}: {} vs {pow}", t.state[k]);
+        assert!(
+            (t.state[k] - pow).abs() < 1e-12 * pow,
+            "state {k}: {} vs {pow}",
+            t.state[k]
+        );
     }
     assert_eq!(t.state[dynamics::ALT], 0.0);
     let thrust = 2.0 * thrust_lbf * POUND_FORCE;
@@ -152,15 +156,35 @@ fn a_failed_trim_reports_its_best_start_s_residuals_in_their_units_and_its_limit
     let yaw = qsb * (d.cn_dl * da + d.cn_dn * dr);
     let det = b.ixx_kg_m2 * b.izz_kg_m2 - b.ixz_kg_m2 * b.ixz_kg_m2;
     let expected = [
-        ("v_dot", "m/s^2", qs * (d.cy_dl * da + d.cy_dn * dr) / b.mass_kg),
+        (
+            "v_dot",
+            "m/s^2",
+            qs * (d.cy_dl * da + d.cy_dn * dr) / b.mass_kg,
+        ),
         ("w_dot", "m/s^2", g * (1.0 - (r.cl + d.cl_dm * de) / cw)),
-        ("p_dot", "rad/s^2", (b.izz_kg_m2 * roll + b.ixz_kg_m2 * yaw) / det),
-        ("r_dot", "rad/s^2", (b.ixz_kg_m2 * roll + b.ixx_kg_m2 * yaw) / det),
+        (
+            "p_dot",
+            "rad/s^2",
+            (b.izz_kg_m2 * roll + b.ixz_kg_m2 * yaw) / det,
+        ),
+        (
+            "r_dot",
+            "rad/s^2",
+            (b.ixz_kg_m2 * roll + b.ixx_kg_m2 * yaw) / det,
+        ),
     ];
     let names: Vec<&str> = f.residuals.iter().map(|x| x.equation.as_str()).collect();
     assert_eq!(
         names,
-        ["u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot", "flight_path"]
+        [
+            "u_dot",
+            "v_dot",
+            "w_dot",
+            "p_dot",
+            "q_dot",
+            "r_dot",
+            "flight_path"
+        ]
     );
     for (name, unit, value) in expected {
         let res = f.residuals.iter().find(|x| x.equation == name).unwrap();
@@ -202,7 +226,10 @@ fn a_failed_turn_reports_its_side_force_over_the_weight() {
     let cw = m.body.mass_kg * m.body.gravity_m_s2 / qs;
     let by_hand = d.cy_dn * dr / cw;
     let res = f.residuals.last().unwrap();
-    assert_eq!((res.equation.as_str(), res.unit.as_str()), ("side_force", "1"));
+    assert_eq!(
+        (res.equation.as_str(), res.unit.as_str()),
+        ("side_force", "1")
+    );
     assert!(
         (res.value - by_hand).abs() < 1e-9 * by_hand.abs(),
         "{} vs {by_hand}",
@@ -246,7 +273,11 @@ fn every_starting_guess_of_a_climb_is_on_its_flight_path() {
     let Err(TrimError::NotConverged(f)) = trim::trim(&m, &spec) else {
         panic!("a trim with no iterations fails")
     };
-    let res = f.residuals.iter().find(|x| x.equation == "flight_path").unwrap();
+    let res = f
+        .residuals
+        .iter()
+        .find(|x| x.equation == "flight_path")
+        .unwrap();
     assert!(res.value.abs() < 1e-12, "{}", res.value);
 }
 
@@ -276,7 +307,11 @@ fn a_push_over_starts_from_the_negative_angle_of_attack() {
     let trim_alpha = (-cw - r.cl) / d.cl_alpha;
     assert!((trim_alpha + 0.123).abs() < 1e-3, "{trim_alpha}");
     let by_hand = (r.cl + d.cl_alpha * -0.1) / cw + 1.0;
-    let res = f.residuals.iter().find(|x| x.equation == "load_factor").unwrap();
+    let res = f
+        .residuals
+        .iter()
+        .find(|x| x.equation == "load_factor")
+        .unwrap();
     assert!(
         (res.value - by_hand).abs() < 1e-9 * by_hand.abs(),
         "{} vs {by_hand}",
@@ -286,8 +321,8 @@ fn a_push_over_starts_from_the_negative_angle_of_attack() {
     let (a0, n, v, g) = (-0.1f64, -1.0, r.airspeed_m_s, m.body.gravity_m_s2);
     let (cl, cd) = (r.cl + d.cl_alpha * a0, r.cd + d.cd_alpha * a0);
     let q0 = g * (n - 1.0) / v;
-    let w_dot = q0 * v * a0.cos() + qs * (-cd * a0.sin() - cl * a0.cos()) / m.body.mass_kg
-        + g * a0.cos();
+    let w_dot =
+        q0 * v * a0.cos() + qs * (-cd * a0.sin() - cl * a0.cos()) / m.body.mass_kg + g * a0.cos();
     let res = f.residuals.iter().find(|x| x.equation == "w_dot").unwrap();
     assert!(
         (res.value - w_dot).abs() < 1e-9 * w_dot.abs(),
