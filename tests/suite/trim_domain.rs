@@ -10,6 +10,24 @@ use crate::common::{repo_path, run};
 
 const A4_SPEED_FT_S: f64 = 446.6; // Mach 0.4 at sea level (Durham app. A)
 
+/// The F-16's nonlinear model (Stevens & Lewis).
+fn f16() -> phugoid::dynamics::NonlinearModel {
+    aircraft::load(&repo_path("aircraft/f16.toml"))
+        .unwrap()
+        .nonlinear
+        .unwrap()
+}
+
+/// The F-16's thrust tables dropped from its aerodynamic build-up, which checks them first
+/// and would name them: only the engine's own tables are then checked (as for a derivative
+/// model with this engine).
+fn drop_thrust_tables(model: &mut phugoid::dynamics::NonlinearModel) {
+    let phugoid::aero::AeroModel::BuildUp(b) = &mut model.aero else {
+        panic!("the F-16 aerodynamics are a build-up")
+    };
+    b.tables.retain(|t| !t.table.name.starts_with("thrust"));
+}
+
 fn a4_text() -> String {
     std::fs::read_to_string(repo_path("aircraft/a4-skyhawk.toml")).unwrap()
 }
@@ -153,10 +171,7 @@ fn bad_limits_are_located_errors() {
 
 #[test]
 fn f16_beyond_its_alpha_tables_is_flagged_once_per_input() {
-    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
-        .unwrap()
-        .nonlinear
-        .unwrap();
+    let model = f16();
     let nominal = trim::trim(&model, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
     assert_eq!(nominal.warnings, vec![]);
     let slow = trim::trim(&model, &TrimSpec::level(130.0 * FOOT, 0.0)).unwrap();
@@ -184,10 +199,7 @@ fn f16_beyond_its_alpha_tables_is_flagged_once_per_input() {
 fn f16_beyond_its_engine_tables_is_flagged() {
     // The F-16 thrust tables stop at Mach 1.0 (Stevens & Lewis); at 2000 ft/s, sea level,
     // M = 2000 ft/s / 1116.45 ft/s = 1.791.
-    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
-        .unwrap()
-        .nonlinear
-        .unwrap();
+    let model = f16();
     let t = trim::trim(&model, &TrimSpec::level(2000.0 * FOOT, 0.0)).unwrap();
     assert!((t.mach - 1.791).abs() < 5e-4, "{}", t.mach);
     assert_eq!(
@@ -344,10 +356,7 @@ fn compressibility_change_across_and_below_mach_one() {
 /// ±25° limit) is "elevator (deg)".
 #[test]
 fn a_control_beyond_its_table_is_named_with_its_unit() {
-    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
-        .unwrap()
-        .nonlinear
-        .unwrap();
+    let model = f16();
     let mut t = trim::trim(&model, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
     t.controls[1] = 24.5f64.to_radians();
     let w = trim::domain::check(&model, &t);
@@ -375,22 +384,14 @@ fn a_control_beyond_its_table_is_named_with_its_unit() {
 #[test]
 fn a_table_engine_beyond_its_breakpoints_is_flagged() {
     use phugoid::propulsion::ThrustModel;
-    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
-        .unwrap()
-        .nonlinear
-        .unwrap();
+    let model = f16();
     let t = trim::trim(&model, &TrimSpec::level(2000.0 * FOOT, 0.0)).unwrap();
     let mut table_engine = model.clone();
     let ThrustModel::StevensLewis { mil, .. } = &model.engines[0].thrust else {
         panic!("the F-16 engine is Stevens & Lewis's")
     };
     table_engine.engines[0].thrust = ThrustModel::Table { table: mil.clone() };
-    // The file's thrust tables are also among the build-up's tables, which are checked
-    // first and would name them; drop them so only the engine's own table is checked.
-    let phugoid::aero::AeroModel::BuildUp(b) = &mut table_engine.aero else {
-        panic!("the F-16 aerodynamics are a build-up")
-    };
-    b.tables.retain(|t| !t.table.name.starts_with("thrust"));
+    drop_thrust_tables(&mut table_engine);
     assert_eq!(
         trim::domain::check(&table_engine, &t),
         vec![TrimWarning::OutsideTable {
@@ -410,16 +411,10 @@ fn a_table_engine_beyond_its_breakpoints_is_flagged() {
 /// order idle, military, maximum.
 #[test]
 fn a_stevens_lewis_engine_beyond_its_breakpoints_is_flagged() {
-    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
-        .unwrap()
-        .nonlinear
-        .unwrap();
+    let model = f16();
     let t = trim::trim(&model, &TrimSpec::level(2000.0 * FOOT, 0.0)).unwrap();
     let mut engine_only = model.clone();
-    let phugoid::aero::AeroModel::BuildUp(b) = &mut engine_only.aero else {
-        panic!("the F-16 aerodynamics are a build-up")
-    };
-    b.tables.retain(|t| !t.table.name.starts_with("thrust"));
+    drop_thrust_tables(&mut engine_only);
     assert_eq!(
         trim::domain::check(&engine_only, &t),
         vec![TrimWarning::OutsideTable {
@@ -443,10 +438,7 @@ fn a_stevens_lewis_engine_beyond_its_breakpoints_is_flagged() {
 #[test]
 fn a_control_s_table_scale_is_named_as_degrees_only_when_it_is_one() {
     use phugoid::aero::buildup::Var;
-    let model = aircraft::load(&repo_path("aircraft/f16.toml"))
-        .unwrap()
-        .nonlinear
-        .unwrap();
+    let model = f16();
     let mut t = trim::trim(&model, &TrimSpec::level(502.0 * FOOT, 0.0)).unwrap();
     t.controls[1] = 24.5f64.to_radians();
     let with_scale = |factor: f64| {
