@@ -312,6 +312,7 @@ pub fn run(args: &DesignArgs) -> Result<String, Failure> {
     };
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
+    let ctx = prepared.output_context(&aircraft, units, None, None);
     let mut models = prepared.models;
     if let Some(name) = &args.model_name {
         models.retain(|m| &m.name == name);
@@ -394,7 +395,6 @@ pub fn run(args: &DesignArgs) -> Result<String, Failure> {
         (Designed::Output(o), measured, kd)
     };
     let (law, feedback) = law_of(ss, &inputs, &states, &k_durham);
-    let ctx = phugoid::transfer::output_context(&aircraft, units, None, None);
     let closed = control::close_loop(ss, &law, &ctx).map_err(Failure::of)?;
     let modes = phugoid::modes::analyze(&closed).map_err(Failure::of)?;
     let (method, title) = match &designed {

@@ -11,7 +11,7 @@ use phugoid::linear::Form;
 use phugoid::quality::equivalent::{self, LateralFit, LateralTargets, Options, lateral};
 use phugoid::report::{self, DataTable, Format, Value};
 use phugoid::state_space::{SignalKind, StateSpace};
-use phugoid::units::{Dimension, UnitSystem};
+use phugoid::transfer::OutputContext;
 
 #[derive(Serialize)]
 struct Json<'a> {
@@ -52,25 +52,20 @@ fn airframe(args: &ModelArgs, aileron: &str) -> Result<StateSpace, Failure> {
 
 /// Fit the lateral equivalent system of `ss`, the β zeros held at those of `open` (the
 /// airframe); without `rudder`, p/δ_a alone.
-#[allow(clippy::too_many_arguments)]
 pub fn fit(
-    aircraft: &phugoid::aircraft::Aircraft,
+    ctx: &OutputContext,
     ss: &StateSpace,
     open: &StateSpace,
-    units: UnitSystem,
-    airspeed_m_s: Option<f64>,
     aileron: &str,
     rudder: Option<&str>,
     opts: &Options,
 ) -> Result<(LateralFit, LateralTargets), Failure> {
-    let v = airspeed_m_s.map(|v| units.value_from_si(v, Dimension::Speed));
-    let ctx = phugoid::transfer::output_context(aircraft, units, v, None);
     let (_, open_beta) =
-        lateral::lateral_functions(open, aileron, rudder, &ctx).map_err(Failure::of)?;
+        lateral::lateral_functions(open, aileron, rudder, ctx).map_err(Failure::of)?;
     let zeros: Vec<Complex<f64>> = open_beta
         .map(|b| b.zeros.iter().map(|z| z.complex()).collect())
         .unwrap_or_default();
-    let (p, beta) = lateral::lateral_functions(ss, aileron, rudder, &ctx).map_err(Failure::of)?;
+    let (p, beta) = lateral::lateral_functions(ss, aileron, rudder, ctx).map_err(Failure::of)?;
     let targets = lateral::lateral_targets(&p, beta.as_ref(), &zeros, opts).map_err(Failure::of)?;
     let fit = equivalent::fit_lateral(&targets, opts).map_err(Failure::of)?;
     for w in &fit.warnings {
@@ -135,16 +130,8 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
     let opts = options(args)?;
     let rudder = (args.fit == "p,beta").then_some(args.rudder_input.as_str());
     let open = airframe(&args.model, aileron)?;
-    let (fit, targets) = fit(
-        &aircraft,
-        ss,
-        &open,
-        units,
-        prepared.airspeed_m_s,
-        aileron,
-        rudder,
-        &opts,
-    )?;
+    let ctx = prepared.output_context(&aircraft, units, None, None);
+    let (fit, targets) = fit(&ctx, ss, &open, aileron, rudder, &opts)?;
     if let Some(path) = &args.plot {
         let svg = figure(&aircraft.name, &fit, &targets)?;
         super::output::write_file(path, svg.as_bytes(), true)?;

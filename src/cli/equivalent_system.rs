@@ -11,6 +11,7 @@ use phugoid::linear::Form;
 use phugoid::quality::equivalent::{self, Options, PitchFit, setup};
 use phugoid::report::{self, DataTable, Format, Value};
 use phugoid::state_space::{SignalKind, StateSpace};
+use phugoid::transfer::OutputContext;
 use phugoid::units::{Dimension, Quantity};
 
 #[derive(Args)]
@@ -95,7 +96,7 @@ fn airframe_zero(args: &ModelArgs, input: &str) -> Result<f64, Failure> {
     let prepared = prepare_models(&aircraft, &opts).map_err(super::condition_failure)?;
     let ss = pitch_model(&prepared.models, input)?;
     let units = args.units.unwrap_or(aircraft.units);
-    let ctx = phugoid::transfer::output_context(&aircraft, units, None, None);
+    let ctx = prepared.output_context(&aircraft, units, None, None);
     let (q, _, phugoid) = setup::pitch_functions(ss, input, &ctx, false).map_err(Failure::of)?;
     setup::one_over_t_theta2(&q, &phugoid).ok_or_else(|| {
         Failure::input(format!(
@@ -106,17 +107,13 @@ fn airframe_zero(args: &ModelArgs, input: &str) -> Result<f64, Failure> {
 
 /// Fit the pitch equivalent system of `ss` (fixing 1/T_θ2 when `fixed` is given).
 pub fn fit(
-    aircraft: &phugoid::aircraft::Aircraft,
+    ctx: &OutputContext,
     ss: &StateSpace,
-    units: phugoid::units::UnitSystem,
-    airspeed_m_s: Option<f64>,
     input: &str,
     with_nz: bool,
     opts: &Options,
 ) -> Result<(PitchFit, Vec<equivalent::Response>), Failure> {
-    let v = airspeed_m_s.map(|v| units.value_from_si(v, Dimension::Speed));
-    let ctx = phugoid::transfer::output_context(aircraft, units, v, None);
-    let targets = equivalent::pitch_targets(ss, input, &ctx, with_nz, opts).map_err(Failure::of)?;
+    let targets = equivalent::pitch_targets(ss, input, ctx, with_nz, opts).map_err(Failure::of)?;
     let fit = equivalent::fit_pitch(&targets, opts).map_err(Failure::of)?;
     for w in &fit.warnings {
         eprintln!("warning: {w}");
@@ -169,15 +166,8 @@ pub fn run(args: &EquivalentSystemArgs) -> Result<String, Failure> {
         opts.fixed_one_over_t_theta2 = Some(airframe_zero(&args.model, &args.input)?);
     }
     let with_nz = args.fit == "q,nz";
-    let (fit, targets) = fit(
-        &aircraft,
-        ss,
-        units,
-        prepared.airspeed_m_s,
-        &args.input,
-        with_nz,
-        &opts,
-    )?;
+    let ctx = prepared.output_context(&aircraft, units, None, None);
+    let (fit, targets) = fit(&ctx, ss, &args.input, with_nz, &opts)?;
     if let Some(path) = &args.plot {
         let svg = figure(&aircraft.name, &fit, &targets)?;
         super::output::write_file(path, svg.as_bytes(), true)?;

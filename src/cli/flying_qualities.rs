@@ -294,15 +294,8 @@ fn equivalent(
     use super::equivalent_system::{fit, pitch_model};
     let ss = pitch_model(&prepared.models, &args.equivalent_input)?;
     let opts = quality::equivalent::Options::default();
-    let (f, _) = fit(
-        aircraft,
-        ss,
-        UnitSystem::Si,
-        airspeed_m_s,
-        &args.equivalent_input,
-        false,
-        &opts,
-    )?;
+    let ctx = prepared.output_context(aircraft, UnitSystem::Si, airspeed_m_s, None);
+    let (f, _) = fit(&ctx, ss, &args.equivalent_input, false, &opts)?;
     Ok((f, ss.clone()))
 }
 
@@ -348,12 +341,11 @@ fn lateral_equivalent(
 > {
     let ss = super::equivalent_lateral::lateral_model(&prepared.models, &args.aileron_input)?;
     let open = open.unwrap_or(ss);
+    let ctx = prepared.output_context(aircraft, UnitSystem::Si, airspeed_m_s, None);
     let (f, _) = super::equivalent_lateral::fit(
-        aircraft,
+        &ctx,
         ss,
         open,
-        UnitSystem::Si,
-        airspeed_m_s,
         &args.aileron_input,
         Some(&args.rudder_input),
         &quality::equivalent::Options::default(),

@@ -747,14 +747,7 @@ pub fn with_feedback(
     if sequence.is_empty() {
         return Ok(prepared);
     }
-    let ctx = phugoid::transfer::output_context(
-        aircraft,
-        units,
-        prepared
-            .airspeed_m_s
-            .map(|v| units.value_from_si(v, phugoid::units::Dimension::Speed)),
-        None,
-    );
+    let ctx = prepared.output_context(aircraft, units, None, None);
     for (label, law) in &sequence {
         let label = if label.is_empty() {
             String::new()

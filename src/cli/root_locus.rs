@@ -106,14 +106,7 @@ pub fn run(args: &RootLocusArgs) -> Result<String, Failure> {
     targets.extend(args.tau.iter().map(|t| Target::Tau(*t)));
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
-    let ctx = phugoid::transfer::output_context(
-        &aircraft,
-        units,
-        prepared
-            .airspeed_m_s
-            .map(|v| units.value_from_si(v, phugoid::units::Dimension::Speed)),
-        None,
-    );
+    let ctx = prepared.output_context(&aircraft, units, None, None);
     let mut models = prepared.models;
     if let Some(name) = &args.model_name {
         models.retain(|m| &m.name == name);

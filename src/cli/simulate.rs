@@ -466,12 +466,16 @@ fn nonlinear_law(
         units,
     )
     .map_err(Failure::analysis)?;
-    let ctx = phugoid::transfer::output_context(
+    let mut ctx = phugoid::transfer::output_context(
         ac,
         units,
         Some(units.value_from_si(trim.airspeed_m_s, Dimension::Speed)),
         None,
-    );
+    )
+    .at_trim(trim);
+    // These linear loops only check the law's names; the nonlinear law measures n_z, γ and
+    // ḣ itself, in turns too.
+    ctx.curved_reference = None;
     let mut models = linear.models;
     let mut laws = Vec::new();
     for (label, law) in sequence {

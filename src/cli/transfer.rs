@@ -163,16 +163,6 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
     let actuators = prepared.actuators.clone();
-    let mut models = prepared.models;
-    if let Some(name) = &args.model_name {
-        models.retain(|m| &m.name == name);
-        if models.is_empty() {
-            return Err(Failure::input(format!(
-                "no model named {name:?} in the file"
-            )));
-        }
-    }
-    super::apply_combinations(&mut models, &args.combine)?;
     let in_output_units = |q: &Option<Quantity>, what: &str, d: Dimension| {
         q.map(|q| {
             q.to_si(d, units)
@@ -186,7 +176,17 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
         return Err(Failure::input("--airspeed: must be positive"));
     }
     let pilot_x = in_output_units(&args.pilot_x, "--pilot-x", Dimension::Length)?;
-    let ctx = transfer::output_context(&aircraft, units, airspeed, pilot_x);
+    let ctx = prepared.output_context(&aircraft, units, airspeed, pilot_x);
+    let mut models = prepared.models;
+    if let Some(name) = &args.model_name {
+        models.retain(|m| &m.name == name);
+        if models.is_empty() {
+            return Err(Failure::input(format!(
+                "no model named {name:?} in the file"
+            )));
+        }
+    }
+    super::apply_combinations(&mut models, &args.combine)?;
     let opts = Options {
         method: args.method,
         cancellation_tol: args.cancellation_tol,

@@ -605,6 +605,8 @@ pub(crate) mod tests {
             gamma_ref_rad: 0.0,
             pilot_x: None,
             speed_unit: "m/s".into(),
+            alpha_ref_rad: 0.0,
+            curved_reference: None,
         }
     }
 

@@ -24,6 +24,7 @@ use crate::linear::{
     to_alpha_beta_states, to_body_axes, without_ignorable_states,
 };
 use crate::state_space::StateSpace;
+use crate::transfer::OutputContext;
 use crate::trim::{Trim, TrimError, TrimSpec};
 use crate::units::{QuantityError, UnitSystem, ValuesError};
 
@@ -274,6 +275,33 @@ pub struct PreparedModels {
     /// Actuators of the control laws closed around the models (with their limits), for
     /// time responses that apply the limits; empty for the airframe.
     pub actuators: Vec<crate::control::Actuator>,
+    /// Angle of attack of the models' x axis at the reference (rad): 0 in stability axes,
+    /// the reference α in body axes (`--axes body`, trimmed models).
+    pub alpha_axes_rad: f64,
+}
+
+impl PreparedModels {
+    /// The [`OutputContext`] of the derived outputs (γ, n_z, ḣ) of these models, in the
+    /// models' unit system `units`: `airspeed` (in `units`) when given, else the flight
+    /// condition's; γ_Ref, α₀ and the straight-flight check of the trim for trimmed models.
+    pub fn output_context(
+        &self,
+        aircraft: &Aircraft,
+        units: UnitSystem,
+        airspeed: Option<f64>,
+        pilot_x: Option<f64>,
+    ) -> OutputContext {
+        let airspeed = airspeed.or(self
+            .airspeed_m_s
+            .map(|v| units.value_from_si(v, crate::units::Dimension::Speed)));
+        let ctx = crate::transfer::output_context(aircraft, units, airspeed, pilot_x);
+        let mut ctx = match &self.trim {
+            Some(trim) => ctx.at_trim(trim),
+            None => ctx,
+        };
+        ctx.alpha_ref_rad = self.alpha_axes_rad;
+        ctx
+    }
 }
 
 /// The linear models of an aircraft as requested: linearized (derivative models), as given
@@ -313,10 +341,12 @@ pub fn prepare_models(
                 airspeed_m_s: None,
                 trim: None,
                 actuators: Vec::new(),
+                alpha_axes_rad: 0.0,
             }
         }
         (None, Model::Derivatives(ac)) => {
             let r = &ac.reference;
+            let mut alpha_axes = 0.0;
             let models = match opts.form {
                 Form::Nondimensional => {
                     if opts.axes == Axes::Body {
@@ -329,7 +359,7 @@ pub fn prepare_models(
                 }
                 Form::Dimensional => {
                     let mut m = linearize(ac)?;
-                    let alpha_axes = match opts.axes {
+                    alpha_axes = match opts.axes {
                         Axes::Stability => 0.0,
                         Axes::Body => {
                             if r.alpha_body_rad == 0.0 {
@@ -354,6 +384,7 @@ pub fn prepare_models(
                 airspeed_m_s: Some(r.airspeed_m_s),
                 trim: None,
                 actuators: Vec::new(),
+                alpha_axes_rad: alpha_axes,
             }
         }
     };
@@ -395,6 +426,7 @@ pub fn prepare_trimmed(
         models,
         notes,
         airspeed_m_s: Some(trim.airspeed_m_s),
+        alpha_axes_rad: trim.alpha_rad,
         trim: Some(trim),
         actuators: Vec::new(),
     })

@@ -519,6 +519,7 @@ impl Sweep {
                 Err(e) => return fail(outcome, stage_of(&e), one_line(e)),
             }
         };
+        let ctx = prepared.output_context(aircraft, UnitSystem::Si, None, None);
         let PreparedModels {
             mut models,
             airspeed_m_s,
@@ -534,7 +535,6 @@ impl Sweep {
                 .cloned();
         }
         if !self.laws.is_empty() {
-            let ctx = crate::transfer::output_context(aircraft, UnitSystem::Si, airspeed_m_s, None);
             for law in &self.laws {
                 match crate::control::close_loops(&models, law, &ctx) {
                     Ok(m) => models = m,

@@ -566,8 +566,10 @@ fn cancellations(
 
 /// The [`OutputContext`] of an aircraft's models in the output unit system `units`: the
 /// reference airspeed and γ of a derivative model (or `airspeed`, in `units`, for a
-/// state-space file, which overrides), g (the file's `reference.gravity`, default 9.80665 m/s²),
-/// and the pilot station.
+/// state-space file, which overrides), g (the file's `reference.gravity`, or the nonlinear
+/// model's `nonlinear.gravity`, default 9.80665 m/s²: n_z = −Z/W is in units of the model's
+/// weight), and the pilot station. The models are taken in stability axes at straight,
+/// wings-level flight: `PreparedModels::output_context` knows their axes and trim.
 pub fn output_context(
     aircraft: &crate::aircraft::Aircraft,
     units: crate::units::UnitSystem,
@@ -581,7 +583,14 @@ pub fn output_context(
             ac.reference.gamma_rad,
             ac.gravity_m_s2,
         ),
-        _ => (None, 0.0, crate::atmosphere::G0_M_S2),
+        _ => (
+            None,
+            0.0,
+            aircraft
+                .nonlinear
+                .as_ref()
+                .map_or(crate::atmosphere::G0_M_S2, |m| m.body.gravity_m_s2),
+        ),
     };
     OutputContext {
         airspeed: airspeed.or(v),
@@ -589,6 +598,36 @@ pub fn output_context(
         gamma_ref_rad: gamma,
         pilot_x,
         speed_unit: units.symbol(Dimension::Speed).to_string(),
+        alpha_ref_rad: 0.0,
+        curved_reference: None,
+    }
+}
+
+impl OutputContext {
+    /// The context at a trim of the nonlinear model whose models are in body axes: γ_Ref and
+    /// α₀ of the trim, and the derived outputs refused for a banked, sideslipping, turning or
+    /// pulling-up trim.
+    pub fn at_trim(mut self, trim: &crate::trim::Trim) -> Self {
+        self.gamma_ref_rad = trim.gamma_rad;
+        self.alpha_ref_rad = trim.alpha_rad;
+        let deg = |x: f64| format!("{:.3} deg", x.to_degrees());
+        // A level trim's bank and rates are zero to round-off, not exactly.
+        let off = |x: f64| x.abs() > 1e-9;
+        self.curved_reference = if off(trim.bank_rad) {
+            Some(format!("the trim is banked {}", deg(trim.bank_rad)))
+        } else if off(trim.beta_rad) {
+            Some(format!("the trim sideslips {}", deg(trim.beta_rad)))
+        } else if off(trim.turn_rate_rad_s) {
+            Some(format!("the trim turns at {}/s", deg(trim.turn_rate_rad_s)))
+        } else if off(trim.pitch_rate_rad_s) {
+            Some(format!(
+                "the trim pitches at {}/s",
+                deg(trim.pitch_rate_rad_s)
+            ))
+        } else {
+            None
+        };
+        self
     }
 }
 

@@ -12,6 +12,9 @@
 //! * `hdot`: rate of climb Δḣ = V cos γ_Ref Δγ + sin γ_Ref ΔV (ḣ = V sin γ linearized).
 //!
 //! Angles and rates are taken in rad internally (states in `deg`, `deg/s` are converted).
+//! The derived outputs are stability-axis quantities (α, V and n_z along the reference
+//! stability z axis), the same whether the states are in stability or body axes
+//! ([`OutputContext::alpha_ref_rad`]), for straight, wings-level reference flight only.
 
 use serde::Serialize;
 
@@ -44,6 +47,14 @@ pub struct OutputContext {
     pub pilot_x: Option<f64>,
     /// Speed unit of the model, e.g. `ft/s`, used for `hdot` when the model has no u state.
     pub speed_unit: String,
+    /// Angle of attack of the model's x axis at the reference (rad): 0 in stability axes,
+    /// the reference α in body axes. The derived outputs are stability-axis quantities, so
+    /// the same in either axes: Δα = (cos α₀ Δw − sin α₀ Δu)/V and ΔV = cos α₀ Δu +
+    /// sin α₀ Δw from body-axis (u, w); ΔV = (Δu + V sin α₀ Δα)/cos α₀ from (u, α).
+    pub alpha_ref_rad: f64,
+    /// Why the reference flight is not straight and wings level (a turn, a bank or a
+    /// pull-up), when it is not: the derived outputs assume it and are then refused.
+    pub curved_reference: Option<String>,
 }
 
 /// Names of the derived outputs, for help texts and error messages.
@@ -142,7 +153,8 @@ fn angle_scale(ss: &StateSpace, i: usize, output: &str) -> Result<f64, TransferE
     })
 }
 
-/// α (rad) and α̇ rows: from an α state, or from w = V α.
+/// α (rad) and α̇ rows: from an α state, or from the normal velocity, rotated to stability
+/// axes when the model is in body axes: Δα = (cos α₀ Δw − sin α₀ Δu)/V.
 fn alpha_rows(
     ss: &StateSpace,
     ctx: &OutputContext,
@@ -154,12 +166,49 @@ fn alpha_rows(
     }
     if let Some(i) = ss.state_index(SignalKind::NormalVelocity) {
         let v = airspeed(ctx, output)?;
-        return Ok(state_rows(ss, i, 1.0 / v));
+        let (sin, cos) = ctx.alpha_ref_rad.sin_cos();
+        let (mut alpha, mut alpha_dot) = state_rows(ss, i, cos / v);
+        if sin != 0.0 {
+            let u = need(ss, SignalKind::Speed, "u", output)?;
+            let (du, du_dot) = state_rows(ss, u, 1.0);
+            alpha.add(&du, -sin / v);
+            alpha_dot.add(&du_dot, -sin / v);
+        }
+        return Ok((alpha, alpha_dot));
     }
     Err(TransferError::Output {
         output: output.to_string(),
         reason: format!("the {} model has neither an alpha nor a w state", ss.name),
     })
+}
+
+/// The airspeed row ΔV from the speed state u, when the model has one: u itself in
+/// stability axes; cos α₀ Δu + sin α₀ Δw, or (Δu + V sin α₀ Δα)/cos α₀, in body axes.
+fn speed_rows(
+    ss: &StateSpace,
+    ctx: &OutputContext,
+    output: &str,
+) -> Result<Option<Rows>, TransferError> {
+    let Some(u) = ss.state_index(SignalKind::Speed) else {
+        return Ok(None);
+    };
+    let (du, _) = state_rows(ss, u, 1.0);
+    if ctx.alpha_ref_rad == 0.0 {
+        return Ok(Some(du));
+    }
+    let (sin, cos) = ctx.alpha_ref_rad.sin_cos();
+    let mut speed = Rows::zero(ss.n_states(), ss.inputs.len());
+    if let Some(w) = ss.state_index(SignalKind::NormalVelocity) {
+        let (dw, _) = state_rows(ss, w, 1.0);
+        speed.add(&du, cos);
+        speed.add(&dw, sin);
+    } else {
+        let v = airspeed(ctx, output)?;
+        let (alpha, _) = alpha_rows(ss, ctx, output)?;
+        speed.add(&du, 1.0 / cos);
+        speed.add(&alpha, v * sin / cos);
+    }
+    Ok(Some(speed))
 }
 
 fn airspeed(ctx: &OutputContext, output: &str) -> Result<f64, TransferError> {
@@ -200,6 +249,14 @@ pub fn output(ss: &StateSpace, name: &str, ctx: &OutputContext) -> Result<Output
         .find(|o| o.signal.name == name)
     {
         return Ok(o);
+    }
+    if let (true, Some(why)) = (DERIVED_OUTPUTS.contains(&name), &ctx.curved_reference) {
+        return Err(TransferError::Output {
+            output: name.to_string(),
+            reason: format!(
+                "the derived outputs assume straight, wings-level reference flight; {why}"
+            ),
+        });
     }
     let make = |rows: Rows, unit: &str, kind: SignalKind, definition: &str| Output {
         signal: Signal {
@@ -260,16 +317,17 @@ pub fn output(ss: &StateSpace, name: &str, ctx: &OutputContext) -> Result<Output
             let mut unit = ctx.speed_unit.clone();
             if let Some(u) = ss.state_index(SignalKind::Speed) {
                 unit = ss.states[u].unit.clone();
-                if ctx.gamma_ref_rad != 0.0 {
-                    let (speed, _) = state_rows(ss, u, 1.0);
-                    h.add(&speed, ctx.gamma_ref_rad.sin());
-                }
+            }
+            if ctx.gamma_ref_rad != 0.0
+                && let Some(speed) = speed_rows(ss, ctx, name)?
+            {
+                h.add(&speed, ctx.gamma_ref_rad.sin());
             }
             Ok(make(
                 h,
                 &unit,
                 SignalKind::Other,
-                "V cos(gamma_ref) (theta - alpha) + sin(gamma_ref) u",
+                "V cos(gamma_ref) (theta - alpha) + sin(gamma_ref) V",
             ))
         }
         _ => {

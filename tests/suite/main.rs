@@ -12,6 +12,7 @@ mod common;
 mod control_durham;
 mod control_laws;
 mod derivatives_cli;
+mod derived_outputs;
 mod design;
 mod eigen_clusters;
 mod eigen_large;

@@ -112,6 +112,8 @@ fn ctx(t: &Trim) -> OutputContext {
         gamma_ref_rad: 0.0,
         pilot_x: None,
         speed_unit: "m/s".into(),
+        alpha_ref_rad: 0.0,
+        curved_reference: None,
     }
 }
 

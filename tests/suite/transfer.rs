@@ -647,6 +647,8 @@ fn ctx_none() -> transfer::OutputContext {
         gamma_ref_rad: 0.0,
         pilot_x: None,
         speed_unit: "ft/s".into(),
+        alpha_ref_rad: 0.0,
+        curved_reference: None,
     }
 }
 

@@ -163,6 +163,8 @@ fn locus_points_are_the_poles_of_the_closed_loop_law() {
             gamma_ref_rad: 0.0,
             pilot_x: None,
             speed_unit: "m/s".into(),
+            alpha_ref_rad: 0.0,
+            curved_reference: None,
         };
         let cl = crate::control::close_loop(&ss, &law, &ctx).unwrap();
         let mut exact = crate::eigen::eigenvalues(&cl.a).unwrap();
