@@ -119,3 +119,77 @@ fn a_turn_by_load_factor_is_the_turn_by_the_bank_that_gives_it() {
     assert!((t.turn_rate_rad_s - banked.turn_rate_rad_s).abs() < 1e-9);
     assert!(t.free.iter().any(|v| v == "bank") && t.free.iter().any(|v| v == "turn_rate"));
 }
+
+/// The starting value (the value, if fixed) and the freedom of `var` in `spec`.
+#[track_caller]
+fn start(model: &NonlinearModel, spec: &TrimSpec, var: trim::Variable) -> (f64, bool) {
+    let (vars, _) = spec.variables(model).unwrap();
+    let (_, x, free) = vars.into_iter().find(|(v, _, _)| *v == var).unwrap();
+    (x, free)
+}
+
+#[test]
+fn a_turn_or_pull_up_starts_from_its_coordinated_kinematics() {
+    // The Newton iteration starts on the level coordinated turn tan φ = ΩV/g, n = 1/cos φ
+    // (Durham eq. 7.31), and the pull-up n = 1 + Vθ̇/g: the guesses the solver converges from.
+    use trim::Variable::{Bank, PullUpRate, TurnRate};
+    let m = f16();
+    let g = m.body.gravity_m_s2;
+    let v = 502.0 * FOOT;
+    let turn = |f: &dyn Fn(&mut TrimSpec)| {
+        let mut s = TrimSpec::level(v, 10_000.0 * FOOT);
+        f(&mut s);
+        s
+    };
+    // By the bank, 60°: n = 2, Ω = g √3/V; Ω free, φ fixed.
+    let s = turn(&|s| s.bank_rad = Some(60f64.to_radians()));
+    let (omega, omega_free) = start(&m, &s, TurnRate);
+    assert!(
+        (omega * v / (g * 3f64.sqrt()) - 1.0).abs() < 1e-14,
+        "{omega}"
+    );
+    assert_eq!((omega_free, start(&m, &s, Bank).1), (true, false));
+    // By the turn rate, 0.2 rad/s: φ = atan(0.2 V/g), free; Ω fixed.
+    let s = turn(&|s| s.turn_rate_rad_s = Some(0.2));
+    let (phi, phi_free) = start(&m, &s, Bank);
+    assert!((phi.tan() * g / (0.2 * v) - 1.0).abs() < 1e-14, "{phi}");
+    assert_eq!((phi_free, start(&m, &s, TurnRate)), (true, (0.2, false)));
+    // By the load factor, 2.5: cos φ = 1/2.5, Ω = g tan φ/V = g √(n² − 1)/V, both free.
+    let s = turn(&|s| s.load_factor = Some(2.5));
+    let (phi, phi_free) = start(&m, &s, Bank);
+    let (omega, omega_free) = start(&m, &s, TurnRate);
+    assert!((phi.cos() * 2.5 - 1.0).abs() < 1e-14, "{phi}");
+    assert!((omega * v / (g * (2.5f64.powi(2) - 1.0).sqrt()) - 1.0).abs() < 1e-14);
+    assert!(phi_free && omega_free);
+    // A pull-up at n = 3: θ̇ = 2g/V, free.
+    let mut s = turn(&|s| s.load_factor = Some(3.0));
+    s.maneuver = Maneuver::PullUp;
+    let (q, q_free) = start(&m, &s, PullUpRate);
+    assert!((q * v / (2.0 * g) - 1.0).abs() < 1e-14, "{q}");
+    assert!(q_free);
+}
+
+#[test]
+fn a_free_control_starts_at_its_default_else_mid_range_of_a_fraction_else_zero() {
+    use trim::Variable::Control;
+    let mut m = f16();
+    let spec = TrimSpec::level(502.0 * FOOT, 10_000.0 * FOOT);
+    let throttle = m.control_by_name("throttle").unwrap();
+    let elevator = m.control_by_name("elevator").unwrap();
+    // The file's throttle default, 0.2; the elevator (an angle, default 0) at 0.
+    assert_eq!(start(&m, &spec, Control(throttle)), (0.2, true));
+    assert_eq!(start(&m, &spec, Control(elevator)), (0.0, true));
+    // Without a default, a fraction starts mid-range: (0.2 + 0.9)/2.
+    let c = &mut m.controls[throttle];
+    (c.default, c.min, c.max) = (0.0, Some(0.2), Some(0.9));
+    let (x, free) = start(&m, &spec, Control(throttle));
+    assert!((x - 0.55).abs() < 1e-15 && free, "{x}");
+    // An angle with stops does not: it starts at 0.
+    let c = &mut m.controls[elevator];
+    (c.min, c.max) = (Some(-5.0), Some(25.0));
+    assert_eq!(start(&m, &spec, Control(elevator)), (0.0, true));
+    // A fixed control is held at its value.
+    let mut fixed = spec.clone();
+    fixed.fixed_controls.push((throttle, 0.7));
+    assert_eq!(start(&m, &fixed, Control(throttle)), (0.7, false));
+}
