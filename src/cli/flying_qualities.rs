@@ -147,6 +147,7 @@ pub fn run(args: &FlyingQualitiesArgs) -> Result<String, Failure> {
         },
         speed_range: args.speed_range,
         airspeed_m_s,
+        alpha_axes_rad: prepared.alpha_axes_rad,
     };
     let evaluation = quality::evaluate(&aircraft, &prepared.models, &request);
     let (mut data, mut assessment) = (evaluation.data, evaluation.assessment);

@@ -148,6 +148,7 @@ fn analyses(args: &SweepArgs) -> Result<Analyses, Failure> {
             },
             speed_range: args.speed_range,
             airspeed_m_s: None,
+            alpha_axes_rad: 0.0,
         })
     } else {
         None

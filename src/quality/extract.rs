@@ -15,6 +15,8 @@ use crate::units::G0;
 pub struct ExtractOptions {
     /// True airspeed (m/s): needed for n/α; from the aircraft file for derivative models.
     pub airspeed_m_s: Option<f64>,
+    /// Angle of attack of the models' x axis at the reference (rad; 0 in stability axes).
+    pub alpha_axes_rad: f64,
     /// Durham's n/α approximation q̄SC_Lα/W (g/rad), when the aircraft data allow.
     pub n_alpha_approx: Option<f64>,
     /// Largest roll-control deflection (rad), from `controls.roll` limits.
@@ -125,7 +127,7 @@ pub fn extract(models: &[StateSpace], opts: &ExtractOptions) -> FlightData {
         data.n_alpha = n_alpha;
         data.one_over_t_theta2 = inv_t;
         data.n_alpha_method = method;
-        data.flight_path_slope = flight_path_slope(ss);
+        data.flight_path_slope = flight_path_slope(ss, opts.alpha_axes_rad, opts.airspeed_m_s);
     }
 
     if let (Some(ss), Some(analysis)) = (lat, lat_analysis) {
@@ -252,7 +254,8 @@ fn n_alpha(ss: &StateSpace, airspeed: Option<f64>) -> NAlpha {
 }
 
 /// dγ/dV (deg/kt) in the steady state after a pitch-control step at fixed throttle (3.2.1.3).
-fn flight_path_slope(ss: &StateSpace) -> Result<f64, String> {
+/// In body axes (α₀ ≠ 0) u is not the airspeed: ΔV = (Δu + V sin α₀ Δα)/cos α₀.
+fn flight_path_slope(ss: &StateSpace, alpha0: f64, airspeed: Option<f64>) -> Result<f64, String> {
     let iu = ss.state_index(SignalKind::Speed).ok_or("no speed state")?;
     let ia = ss
         .state_index(SignalKind::AngleOfAttack)
@@ -268,7 +271,12 @@ fn flight_path_slope(ss: &StateSpace) -> Result<f64, String> {
     let x = lu
         .solve(&(-ss.b.column(ie).into_owned()))
         .ok_or("the longitudinal A is singular: no steady state")?;
-    let du_kt = x[iu] * ku / KNOT_M_S;
+    let mut du = x[iu] * ku;
+    if alpha0 != 0.0 {
+        let v = airspeed.ok_or("airspeed unknown: body-axis u needs V to give the speed")?;
+        du = (du + v * alpha0.sin() * x[ia] * ka) / alpha0.cos();
+    }
+    let du_kt = du / KNOT_M_S;
     if du_kt == 0.0 || !du_kt.is_finite() {
         return Err("no steady speed change from the pitch control".into());
     }

@@ -195,6 +195,10 @@ pub struct Request {
     /// True airspeed (m/s) of the flight condition (derivative models and trims carry their
     /// own; state-space files need it for n/α).
     pub airspeed_m_s: Option<f64>,
+    /// Angle of attack of the models' x axis at the reference (rad): 0 in stability axes,
+    /// the trim's α for the body-axis models of a trim (`PreparedModels::alpha_axes_rad`),
+    /// whose u is not the airspeed: ΔV = (Δu + V sin α₀ Δα)/cos α₀.
+    pub alpha_axes_rad: f64,
 }
 
 /// Measure an aircraft's linear models (SI units: `flight_condition::prepare_models` with
@@ -216,7 +220,12 @@ pub struct Request {
 ///     category: Category::A,
 ///     phase: Some(FlightPhase::Ga),
 /// };
-/// let request = Request { mission, speed_range: None, airspeed_m_s: prepared.airspeed_m_s };
+/// let request = Request {
+///     mission,
+///     speed_range: None,
+///     airspeed_m_s: prepared.airspeed_m_s,
+///     alpha_axes_rad: prepared.alpha_axes_rad,
+/// };
 /// let e = quality::evaluate(&a4, &prepared.models, &request);
 /// let row = |q: &str| e.assessment.criteria.iter().find(|c| c.quantity == q).unwrap();
 /// // ζ_sp = 0.357 (Durham §10.1.2) lies in Table IV's Level 1 band 0.35–1.30.
@@ -237,6 +246,7 @@ pub fn evaluate(
     use crate::effector::ControlRole;
     let mut extract_opts = ExtractOptions {
         airspeed_m_s: request.airspeed_m_s,
+        alpha_axes_rad: request.alpha_axes_rad,
         n_alpha_approx: None,
         roll_deflection_rad: None,
         speed_range: request.speed_range,

@@ -524,6 +524,7 @@ impl Sweep {
             mut models,
             airspeed_m_s,
             trim,
+            alpha_axes_rad,
             ..
         } = prepared;
         outcome.trim = trim;
@@ -553,6 +554,7 @@ impl Sweep {
         if let Some(request) = &self.analyses.quality {
             let mut r = request.clone();
             r.airspeed_m_s = airspeed_m_s.or(r.airspeed_m_s);
+            r.alpha_axes_rad = alpha_axes_rad;
             outcome.assessment = Some(quality::evaluate(aircraft, &models, &r).assessment);
         }
         outcome

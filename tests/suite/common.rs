@@ -79,6 +79,7 @@ pub fn flying_qualities(
     let prepared = phugoid::flight_condition::prepare_models(ac, &opts)?;
     let mut req = req.clone();
     req.airspeed_m_s = req.airspeed_m_s.or(prepared.airspeed_m_s);
+    req.alpha_axes_rad = prepared.alpha_axes_rad;
     let notes = prepared.notes.iter().map(ToString::to_string).collect();
     Ok((
         phugoid::quality::evaluate(ac, &prepared.models, &req),

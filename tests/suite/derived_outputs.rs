@@ -249,3 +249,59 @@ fn derived_outputs_are_refused_in_a_banked_turn() {
     // The states stay available.
     transfer::output(&prepared.models[0], "q", &ctx).unwrap();
 }
+
+#[test]
+fn flight_path_slope_of_a_trim_is_that_of_neighbouring_nonlinear_trims() {
+    // MIL-F-8785C 3.2.1.3's dγ/dV: the steady change of γ over V after a pitch-control
+    // change at fixed throttle. Independently: two trims of the NONLINEAR F-16 with the
+    // elevator held at its level-trim value ± h and the throttle at its level-trim value,
+    // γ and V free; central difference (deg/kt), −0.0270473 deg/kt at 502 ft/s, 5,000 ft.
+    // The linear slope of the body-axis model
+    // must read ΔV = (Δu + V sin α₀ Δα)/cos α₀, not Δu.
+    use phugoid::quality::{self, Category, Class, Mission, Request, Standard};
+    let (ac, m, mut spec) = f16_climb();
+    spec.gamma_rad = Some(0.0);
+    let prepared = prepare_trimmed(&m, &spec, UnitSystem::Si, None).unwrap();
+    let t = prepared.trim.clone().unwrap();
+    let request = Request {
+        mission: Mission {
+            standard: Standard::Mil8785C,
+            class: Class::IV,
+            category: Category::C,
+            phase: None,
+        },
+        speed_range: None,
+        airspeed_m_s: prepared.airspeed_m_s,
+        alpha_axes_rad: prepared.alpha_axes_rad,
+    };
+    let linear = quality::evaluate(&ac, &prepared.models, &request)
+        .data
+        .flight_path_slope
+        .unwrap();
+    let (throttle, elevator) = (
+        m.control_by_name("throttle").unwrap(),
+        m.control_by_name("elevator").unwrap(),
+    );
+    let at = |dh: f64| {
+        let mut s = spec.clone();
+        s.gamma_rad = None;
+        s.overrides.push((trim::Variable::Airspeed, None));
+        s.fixed_controls = vec![
+            (throttle, t.controls[throttle]),
+            (elevator, t.controls[elevator] + dh),
+        ];
+        let n = trim::trim(&m, &s).unwrap();
+        (n.gamma_rad.to_degrees(), n.airspeed_m_s / (1852.0 / 3600.0))
+    };
+    // 1e-5 rad of elevator moves V by 0.5 kt; the difference is second order in h (1e-4
+    // rad: 3.5e-4 relative from the linear slope, 1e-5: 3.4e-6). The old Δu-for-ΔV slope,
+    // −0.026896 deg/kt, is 5.6e-3 off.
+    let h = 1e-5;
+    let ((g1, v1), (g0, v0)) = (at(h), at(-h));
+    let nonlinear = (g1 - g0) / (v1 - v0);
+    assert!(
+        (linear - nonlinear).abs() <= 2e-5 * nonlinear.abs(),
+        "dγ/dV linear {linear} deg/kt, nonlinear trims {nonlinear} (α₀ = {:.3}°)",
+        t.alpha_rad.to_degrees()
+    );
+}

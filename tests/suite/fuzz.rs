@@ -408,6 +408,7 @@ fn analyse_models(aircraft: &Aircraft, opts: &ModelOptions, run: &Run) -> Result
             },
             speed_range: None,
             airspeed_m_s: prepared.airspeed_m_s.or(Some(100.0)),
+            alpha_axes_rad: prepared.alpha_axes_rad,
         };
         let e = quality::evaluate(aircraft, &prepared.models, &request);
         finite_or_warned("flying qualities", &e, false)?;

@@ -149,6 +149,7 @@ fn a4_ground_attack() -> (quality::FlightData, quality::Assessment) {
         },
         speed_range: None,
         airspeed_m_s: None,
+        alpha_axes_rad: 0.0,
     };
     crate::common::flying_qualities(&ac, &req, None)
         .map(|(e, _)| (e.data, e.assessment))
@@ -197,6 +198,7 @@ fn flying_qualities_chart_says_why_a_point_is_missing() {
         },
         speed_range: None,
         airspeed_m_s: None,
+        alpha_axes_rad: 0.0,
     };
     let (data, a) = crate::common::flying_qualities(&ac, &req, None)
         .map(|(e, _)| (e.data, e.assessment))

@@ -29,6 +29,7 @@ fn evaluate(file: &str, m: Mission) -> (FlightData, Assessment) {
             mission: m,
             speed_range: None,
             airspeed_m_s: None,
+            alpha_axes_rad: 0.0,
         },
         None,
     )
@@ -296,6 +297,7 @@ fn relaxed_stability_real_roots_are_judged_not_hidden() {
         mission: mission(Class::IV, Category::A, Some(FlightPhase::Ga)),
         speed_range: None,
         airspeed_m_s: Some(502.0 * 0.3048),
+        alpha_axes_rad: 0.0,
     };
     let (data, a) = crate::common::flying_qualities(&ac, &req, None)
         .map(|(e, _)| (e.data, e.assessment))
@@ -401,6 +403,7 @@ fn trimmed_nonlinear_model_is_assessed() {
         mission: mission(Class::IV, Category::A, Some(FlightPhase::Co)),
         speed_range: None,
         airspeed_m_s: None,
+        alpha_axes_rad: 0.0,
     };
     let trim = phugoid::flight_condition::TrimRequest {
         speed: Some(phugoid::units::ValueList::parse("502ft/s").unwrap()),
@@ -446,6 +449,7 @@ fn roll_performance_time_to_bank_matches_an_independent_integration() {
         mission: mission(Class::IV, Category::A, Some(FlightPhase::Ga)),
         speed_range: Some(quality::SpeedRange::Medium),
         airspeed_m_s: None,
+        alpha_axes_rad: 0.0,
     };
     let e = crate::common::flying_qualities(&ac, &req, None).unwrap().0;
     let rt = e.data.roll_time.as_ref().unwrap();

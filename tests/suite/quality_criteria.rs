@@ -173,19 +173,35 @@ fn flight_path_slope_is_gamma_over_speed_in_the_pitch_control_steady_state() {
         time_unit: "s".into(),
         outputs: Vec::new(),
     };
-    let opts = ExtractOptions {
+    let mut opts = ExtractOptions {
         airspeed_m_s: None,
+        alpha_axes_rad: 0.0,
         n_alpha_approx: None,
         roll_deflection_rad: None,
         speed_range: None,
         class: Class::IV,
         category: Category::C,
     };
-    let slope = extract(&[ss], &opts).flight_path_slope.unwrap();
+    let slope = extract(&[ss.clone()], &opts).flight_path_slope.unwrap();
     let knot = 1852.0 / 3600.0;
     let by_hand = 0.15 / (2.0 * 0.3048 / knot);
     assert!((slope - by_hand).abs() < 1e-12, "{slope} vs {by_hand}");
     assert!((by_hand - 0.1265857).abs() < 5e-8);
+    // The same model in body axes at α₀ = 0.1 rad, V = 100 m/s: u is not the airspeed, ΔV =
+    // (Δu + V sin α₀ Δα)/cos α₀ = (0.6096 + 100 · 0.0998334 · 0.25 π/180)/0.9950042 m/s
+    // = 0.656440 m/s.
+    opts.alpha_axes_rad = 0.1;
+    let no_speed = extract(&[ss.clone()], &opts).flight_path_slope;
+    assert_eq!(
+        no_speed.unwrap_err(),
+        "airspeed unknown: body-axis u needs V to give the speed"
+    );
+    opts.airspeed_m_s = Some(100.0);
+    let slope = extract(&[ss], &opts).flight_path_slope.unwrap();
+    let dv = (0.6096 + 100.0 * 0.1f64.sin() * 0.25f64.to_radians()) / 0.1f64.cos();
+    assert!((dv - 0.656440).abs() < 5e-7, "{dv}");
+    let by_hand = 0.15 / (dv / knot);
+    assert!((slope - by_hand).abs() < 1e-12, "{slope} vs {by_hand}");
 }
 
 /// The assessment's row for `quantity`.
