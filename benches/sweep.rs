@@ -35,6 +35,7 @@ fn f16(quality: bool) -> Sweep {
             },
             speed_range: None,
             airspeed_m_s: None,
+            alpha_axes_rad: 0.0,
         }),
     };
     Sweep::new(

@@ -313,10 +313,7 @@ pub fn run(args: &DesignArgs) -> Result<String, Failure> {
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
     let ctx = prepared.output_context(&aircraft, units, None, None);
-    let mut models = prepared.models;
-    if let Some(name) = &args.model_name {
-        models.retain(|m| &m.name == name);
-    }
+    let models = super::named_models(prepared.models, args.model_name.as_deref())?;
     let (state_names, input_names): (Vec<&str>, Vec<&str>) = if args.lqr {
         (
             q_w.iter().map(|(n, _)| n.as_str()).collect(),

@@ -172,10 +172,7 @@ pub fn run(args: &InversionArgs) -> Result<String, Failure> {
     let spec = spec(args)?;
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
-    let mut models = prepared.models;
-    if let Some(name) = &args.model_name {
-        models.retain(|m| &m.name == name);
-    }
+    let models = super::named_models(prepared.models, args.model_name.as_deref())?;
     let has_all = |m: &StateSpace| {
         spec.controlled
             .iter()

@@ -733,6 +733,23 @@ pub fn load_models(args: &ModelArgs, form: Form) -> Result<(Aircraft, PreparedMo
     Ok((aircraft, prepared))
 }
 
+/// The models named `name` (`--model`), all of them without it; refused when none has the
+/// name.
+pub fn named_models(
+    mut models: Vec<phugoid::state_space::StateSpace>,
+    name: Option<&str>,
+) -> Result<Vec<phugoid::state_space::StateSpace>, Failure> {
+    if let Some(name) = name {
+        models.retain(|m| m.name == name);
+        if models.is_empty() {
+            return Err(Failure::input(format!(
+                "no model named {name:?} in the file"
+            )));
+        }
+    }
+    Ok(models)
+}
+
 /// The laws of `laws` (the `--law`, `--feedback` and `--actuator` flags) closed around
 /// the models, in order (`file`: the aircraft file, for `--law NAME`; `units`: the unit
 /// system the models are in).

@@ -80,15 +80,7 @@ pub fn run(args: &ModesArgs) -> Result<String, Failure> {
     use phugoid::modes::{self, InitialCondition};
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
-    let mut models = prepared.models;
-    if let Some(name) = &args.model_name {
-        models.retain(|m| &m.name == name);
-        if models.is_empty() {
-            return Err(Failure::input(format!(
-                "no model named {name:?} in the file"
-            )));
-        }
-    }
+    let models = super::named_models(prepared.models, args.model_name.as_deref())?;
     let start = match args.response.as_deref() {
         None => None,
         Some(text) => Some(match text.trim().parse::<usize>() {

@@ -107,15 +107,7 @@ pub fn run(args: &RootLocusArgs) -> Result<String, Failure> {
     let (aircraft, prepared) = load_models(&args.model, Form::Dimensional)?;
     let units = args.model.units.unwrap_or(aircraft.units);
     let ctx = prepared.output_context(&aircraft, units, None, None);
-    let mut models = prepared.models;
-    if let Some(name) = &args.model_name {
-        models.retain(|m| &m.name == name);
-        if models.is_empty() {
-            return Err(Failure::input(format!(
-                "no model named {name:?} in the file"
-            )));
-        }
-    }
+    let mut models = super::named_models(prepared.models, args.model_name.as_deref())?;
     super::apply_combinations(&mut models, &args.combine)?;
     // The model with the input (the longitudinal for elevator, the lateral for aileron).
     let with_input: Vec<_> = models

@@ -177,15 +177,7 @@ pub fn run(args: &TransferArgs) -> Result<String, Failure> {
     }
     let pilot_x = in_output_units(&args.pilot_x, "--pilot-x", Dimension::Length)?;
     let ctx = prepared.output_context(&aircraft, units, airspeed, pilot_x);
-    let mut models = prepared.models;
-    if let Some(name) = &args.model_name {
-        models.retain(|m| &m.name == name);
-        if models.is_empty() {
-            return Err(Failure::input(format!(
-                "no model named {name:?} in the file"
-            )));
-        }
-    }
+    let mut models = super::named_models(prepared.models, args.model_name.as_deref())?;
     super::apply_combinations(&mut models, &args.combine)?;
     let opts = Options {
         method: args.method,

@@ -112,6 +112,9 @@ fn nonlinear_outputs(m: &NonlinearModel, x: &[f64], u: &[f64], alpha0: f64) -> [
     [nz, (hdot / e.airspeed_m_s).asin(), hdot]
 }
 
+/// `perturb(x, u, j, h)`: move state j (j < n) or input j − n of (x, u) by h.
+type Perturb<'a> = dyn Fn(&mut Vec<f64>, &mut Vec<f64>, usize, f64) + 'a;
+
 /// Compare the rows of γ, n_z and ḣ of `ss` with central differences of
 /// [`nonlinear_outputs`], `perturb(x, u, j, h)` moving state j (j < n) or input j − n.
 fn check_rows(
@@ -119,7 +122,7 @@ fn check_rows(
     ss: &StateSpace,
     ctx: &transfer::OutputContext,
     alpha0: f64,
-    perturb: &dyn Fn(&mut Vec<f64>, &mut Vec<f64>, usize, f64),
+    perturb: &Perturb<'_>,
     x0: &[f64],
     u0: &[f64],
 ) {

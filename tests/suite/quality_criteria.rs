@@ -182,7 +182,9 @@ fn flight_path_slope_is_gamma_over_speed_in_the_pitch_control_steady_state() {
         class: Class::IV,
         category: Category::C,
     };
-    let slope = extract(&[ss.clone()], &opts).flight_path_slope.unwrap();
+    let slope = extract(std::slice::from_ref(&ss), &opts)
+        .flight_path_slope
+        .unwrap();
     let knot = 1852.0 / 3600.0;
     let by_hand = 0.15 / (2.0 * 0.3048 / knot);
     assert!((slope - by_hand).abs() < 1e-12, "{slope} vs {by_hand}");
@@ -191,7 +193,7 @@ fn flight_path_slope_is_gamma_over_speed_in_the_pitch_control_steady_state() {
     // (Δu + V sin α₀ Δα)/cos α₀ = (0.6096 + 100 · 0.0998334 · 0.25 π/180)/0.9950042 m/s
     // = 0.656440 m/s.
     opts.alpha_axes_rad = 0.1;
-    let no_speed = extract(&[ss.clone()], &opts).flight_path_slope;
+    let no_speed = extract(std::slice::from_ref(&ss), &opts).flight_path_slope;
     assert_eq!(
         no_speed.unwrap_err(),
         "airspeed unknown: body-axis u needs V to give the speed"
