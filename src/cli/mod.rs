@@ -733,7 +733,7 @@ pub fn load_models(args: &ModelArgs, form: Form) -> Result<(Aircraft, PreparedMo
     Ok((aircraft, prepared))
 }
 
-/// The models named `name` (`--model`), all of them without it; refused when none has the
+/// The models named `name` (`--model-name`), all of them without it; refused when none has the
 /// name.
 pub fn named_models(
     mut models: Vec<phugoid::state_space::StateSpace>,
