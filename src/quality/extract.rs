@@ -358,12 +358,14 @@ fn roll_time(ss: &StateSpace, opts: &ExtractOptions) -> Result<RollTime, String>
     let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
     let dt = 0.005;
     let target = requirement.bank_deg.to_radians();
-    // The first crossing of the target bank is all that is read: stop there.
+    // The control is deflected the way that rolls positive (sign of ṗ/δ), so the bank it
+    // reaches is positive whatever the file's sign convention. The first crossing of the
+    // target bank is all that is read: stop there.
     let u = sign * delta_rad / kin;
-    let phi = simulate(ss, (il, u), dt, 2000, iphi, |p| p * kphi * sign >= target);
+    let phi = simulate(ss, (il, u), dt, 2000, iphi, |p| p * kphi >= target);
     let mut time_s = None;
     for k in 1..phi.len() {
-        let (a, b) = (phi[k - 1] * kphi * sign, phi[k] * kphi * sign);
+        let (a, b) = (phi[k - 1] * kphi, phi[k] * kphi);
         if b >= target {
             time_s = Some(dt * ((k - 1) as f64 + (target - a) / (b - a)));
             break;
