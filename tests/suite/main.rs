@@ -37,6 +37,7 @@ mod plot_transfer;
 mod properties;
 mod quality;
 mod quality_criteria;
+mod quality_extract;
 mod quality_table;
 mod root_locus;
 mod rotate_cli;
