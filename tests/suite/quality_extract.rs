@@ -327,3 +327,30 @@ fn a_reversed_aileron_sign_convention_banks_in_the_same_time() {
         "{printed} vs {other_way}"
     );
 }
+
+/// A roll rate that peaks within the first 0.01 s sample and washes out: p/δa =
+/// c s/((s + c)(s + a)), c = 1000, a = 1, p(t) = c/(c − a) (e^{−at} − e^{−ct}) peaks at
+/// ln(c/a)/(c − a) = 6.9 ms, so the first sample is the peak, and p falls without a minimum
+/// for the 10 s simulated: the ratio is p(10)/p(0.01) = (e^{−10} − e^{−10⁴})/(e^{−0.01} −
+/// e^{−10}) = 4.585831e-5 (scipy.signal.step on the same grid: 4.5858309545e-5).
+#[test]
+fn step_roll_of_a_roll_rate_that_peaks_at_the_first_sample() {
+    let (c, a) = (1000.0f64, 1.0f64);
+    let p = |t: f64| c / (c - a) * ((-a * t).exp() - (-c * t).exp());
+    let by_hand = p(10.0) / p(0.01);
+    assert!((by_hand - 4.585831e-5).abs() < 5e-12, "{by_hand}");
+    assert!(p(0.01) > p(0.02) && p(0.01) > p(0.0));
+    // ṗ = −(a + c) p + β + c δa, β̇ = −a c p (observer form of c s/(s² + (a + c) s + a c)).
+    let ss = model(
+        "lateral",
+        &[("beta", "rad"), ("p", "rad/s")],
+        &[("aileron", "rad")],
+        &[0.0, -a * c, 1.0, -(a + c)],
+        &[0.0, c],
+    );
+    let ratio = step_ratio(&extract(&[ss], &options(None, None)));
+    assert!(
+        (ratio - by_hand).abs() < 1e-9 * by_hand,
+        "{ratio} vs {by_hand}"
+    );
+}
