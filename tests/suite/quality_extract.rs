@@ -30,6 +30,7 @@ fn model(
 fn options(airspeed_m_s: Option<f64>, roll_deflection_rad: Option<f64>) -> ExtractOptions {
     ExtractOptions {
         airspeed_m_s,
+        alpha_axes_rad: 0.0,
         n_alpha_approx: None,
         roll_deflection_rad,
         speed_range: None,
@@ -314,6 +315,7 @@ fn a_reversed_aileron_sign_convention_banks_in_the_same_time() {
         },
         speed_range: Some(SpeedRange::Medium),
         airspeed_m_s: None,
+        alpha_axes_rad: 0.0,
     };
     let time = |text: &str| {
         let ac = phugoid::aircraft::parse("a4-limits.toml", text).unwrap();
