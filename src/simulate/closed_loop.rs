@@ -80,14 +80,8 @@ impl<'a, V: Vehicle + ?Sized> ClosedLoopSystem<'a, V> {
         u: &[f64],
     ) -> Result<f64, ModelStop> {
         let nb = self.n_body();
-        let mut stack = [0.0; 32];
-        let mut heap = Vec::new();
-        let dx = if nb <= stack.len() {
-            &mut stack[..nb]
-        } else {
-            heap.resize(nb, 0.0);
-            &mut heap[..]
-        };
+        let (mut stack, mut heap) = ([0.0; 32], Vec::new());
+        let dx = super::rigid_body::scratch_slice(&mut stack, &mut heap, nb);
         let loads = self.body.derivative_and_loads(t, &x[..nb], u, dx)?;
         Ok(law.load_factor(&loads, self.body.mass().mass_kg))
     }

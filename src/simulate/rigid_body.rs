@@ -129,6 +129,21 @@ pub enum SetupError {
     },
 }
 
+/// A zeroed work slice of length `n`: the front of `stack` when it is long enough (no
+/// allocation on the integrator's path), else `heap` grown to `n`.
+pub(crate) fn scratch_slice<'a>(
+    stack: &'a mut [f64],
+    heap: &'a mut Vec<f64>,
+    n: usize,
+) -> &'a mut [f64] {
+    if n <= stack.len() {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, 0.0);
+        &mut heap[..]
+    }
+}
+
 fn stop(kind: ModelStopKind, message: impl Into<String>) -> ModelStop {
     ModelStop {
         kind,
@@ -508,15 +523,8 @@ impl<'a, V: Vehicle + ?Sized> RigidBodySystem<'a, V> {
             .earth
             .position(&c.r_e)
             .map_err(|e| stop(ModelStopKind::Position, e.to_string()))?;
-        let nv = self.n_vehicle;
-        let mut scratch = [0.0; 16];
-        let mut big = Vec::new();
-        let rates = if nv <= scratch.len() {
-            &mut scratch[..nv]
-        } else {
-            big.resize(nv, 0.0);
-            &mut big[..]
-        };
+        let (mut scratch, mut big) = ([0.0; 16], Vec::new());
+        let rates = scratch_slice(&mut scratch, &mut big, self.n_vehicle);
         let (air, loads, _, _) = self.loads_and_accelerations(&c, x, u, rates)?;
         let c = Core { air, ..c };
         let t_ne = c.local.ned_from_earth();

@@ -519,7 +519,8 @@ impl Sweep {
                 Err(e) => return fail(outcome, stage_of(&e), one_line(e)),
             }
         };
-        let ctx = prepared.output_context(aircraft, UnitSystem::Si, None, None);
+        let ctx = (!self.laws.is_empty())
+            .then(|| prepared.output_context(aircraft, UnitSystem::Si, None, None));
         let PreparedModels {
             mut models,
             airspeed_m_s,
@@ -535,9 +536,9 @@ impl Sweep {
                 .and_then(|m| m.as_ref().ok())
                 .cloned();
         }
-        if !self.laws.is_empty() {
+        if let Some(ctx) = &ctx {
             for law in &self.laws {
-                match crate::control::close_loops(&models, law, &ctx) {
+                match crate::control::close_loops(&models, law, ctx) {
                     Ok(m) => models = m,
                     Err(e) => return fail(outcome, Stage::Law, one_line(e)),
                 }
