@@ -312,6 +312,24 @@ fn simulate(
     out
 }
 
+/// The sign of the roll control's effect on roll rate: that of the first nonzero Markov
+/// parameter C_p Aᵏ B_δ (k = 0 is ṗ/δ itself; an actuator, or a control that rolls through
+/// sideslip, makes the first ones zero). +1 when the control never reaches the roll rate.
+fn roll_sign(ss: &StateSpace, ip: usize, il: usize) -> f64 {
+    let mut v = DMatrix::from_fn(ss.n_states(), 1, |i, _| ss.b[(i, il)]);
+    for _ in 0..ss.n_states() {
+        let scale = v.amax();
+        if !(scale > 0.0 && scale.is_finite()) {
+            break;
+        }
+        if v[ip].abs() > 1e-12 * scale {
+            return v[ip].signum();
+        }
+        v = &ss.a * v / scale;
+    }
+    1.0
+}
+
 /// 3.3.2.2: ratio of roll rate at its first minimum to that at its first peak after a step
 /// roll command (1 when the roll rate rises monotonically).
 fn step_roll(ss: &StateSpace) -> Result<StepRoll, String> {
@@ -319,7 +337,7 @@ fn step_roll(ss: &StateSpace) -> Result<StepRoll, String> {
         .state_index(SignalKind::RollRate)
         .ok_or("no roll-rate state")?;
     let il = input_index(ss, SignalKind::RollControl).ok_or("no roll-control input (aileron)")?;
-    let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
+    let sign = roll_sign(ss, ip, il);
     let dt = 0.01;
     let p = simulate(ss, (il, sign), dt, 1000, ip, |_| false);
     if p.iter().any(|v| !v.is_finite()) {
@@ -363,7 +381,7 @@ fn roll_time(ss: &StateSpace, opts: &ExtractOptions) -> Result<RollTime, String>
     let delta_rad = opts.roll_deflection_rad.ok_or(
         "roll-control deflection limit unknown: give controls.roll min/max in the aircraft file",
     )?;
-    let sign = if ss.b[(ip, il)] >= 0.0 { 1.0 } else { -1.0 };
+    let sign = roll_sign(ss, ip, il);
     let dt = 0.005;
     let target = requirement.bank_deg.to_radians();
     // The control is deflected the way that rolls positive (sign of ṗ/δ), so the bank it

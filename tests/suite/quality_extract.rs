@@ -356,3 +356,67 @@ fn step_roll_of_a_roll_rate_that_peaks_at_the_first_sample() {
         "{ratio} vs {by_hand}"
     );
 }
+
+/// An aileron whose ṗ/δa is zero but whose roll rate follows it one integration later (here
+/// b₁ = 0, b₂ = −ω²: p/δa = −ω²/(s² + 2σs + ω²)) is rolled by the sign of its first nonzero
+/// Markov parameter C_p A B = b₂: deflected the other way, it gives the ratio of the
+/// positive case, 1 − e^{−0.5} = 0.3934693. Read as positive, the first peak of −p would
+/// be p's first minimum and the ratio (1 + M³)/(1 − M²) = 1.935.
+#[test]
+fn step_roll_of_an_aileron_reaching_the_roll_rate_through_sideslip_rolls_the_right_way() {
+    let w2 = PI * PI + 0.25;
+    let d = extract(
+        &[second_order_roll(0.5, PI, 0.0, -w2)],
+        &options(None, None),
+    );
+    let ratio = step_ratio(&d);
+    assert!((ratio - (1.0 - (-0.5f64).exp())).abs() < 1e-9, "{ratio}");
+}
+
+/// A of the actuated roll below, row-major: β decoupled, ṗ = −2p + L δa, φ̇ = p, δ̇a = −10 δa.
+#[rustfmt::skip]
+fn actuated(l: f64) -> [f64; 16] {
+    [
+        -1.0, 0.0, 0.0, 0.0,
+        0.0, -2.0, 0.0, l,
+        0.0, 1.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, -10.0,
+    ]
+}
+
+/// 3.3.4 through a first-order actuator: states β (rad, decoupled), p (deg/s), φ (deg), δa (deg) with
+/// ṗ = −2p + L δa, φ̇ = p, δ̇a = 10(u − δa), so ṗ/u = 0 and the sign is that of C_p A B = 10 L.
+/// For a step u = U: φ(t) = L U (t/2 − 0.3 + 0.3125 e^{−2t} − 0.0125 e^{−10t}) (partial
+/// fractions of 10 L U/(s²(s + 2)(s + 10))). With |L| = 3 and U = 20°, 60° (Class I,
+/// Category A) is reached at t = 2.596528 s, solved here by bisection; L = −3 is deflected
+/// the other way and banks in the same time (it used to roll away and never reach it).
+#[test]
+fn time_to_bank_through_an_actuator_by_hand() {
+    let phi =
+        |t: f64| 60.0 * (t / 2.0 - 0.3 + 0.3125 * (-2.0 * t).exp() - 0.0125 * (-10.0 * t).exp());
+    let (mut lo, mut hi) = (1.0, 4.0);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if phi(mid) < 60.0 { lo = mid } else { hi = mid }
+    }
+    let by_hand = 0.5 * (lo + hi);
+    assert!((by_hand - 2.596528).abs() < 5e-7, "{by_hand}");
+    for l in [3.0, -3.0] {
+        let ss = model(
+            "lateral",
+            &[
+                ("beta", "rad"),
+                ("p", "deg/s"),
+                ("phi", "deg"),
+                ("da", "deg"),
+            ],
+            &[("aileron", "deg")],
+            &actuated(l),
+            &[0.0, 0.0, 0.0, 10.0],
+        );
+        let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
+        let t = d.roll_time.unwrap().time_s;
+        let t = t.unwrap_or_else(|| panic!("L = {l}: 60° not reached"));
+        assert!((t - by_hand).abs() < 1e-6, "L = {l}: {t} vs {by_hand}");
+    }
+}
