@@ -94,7 +94,7 @@ struct LinearizeJson<'a> {
     aircraft: &'a str,
     source: Option<&'a str>,
     form: &'a str,
-    axes: Axes,
+    axes: Option<Axes>,
     units: UnitSystem,
     flight_condition: Option<&'a aircraft::FlightCondition>,
     models: Vec<report::StateSpaceJson<'a>>,
@@ -106,6 +106,17 @@ pub fn run(args: &LinearizeArgs) -> Result<String, Failure> {
     }
     let (aircraft, prepared) = load_models(&args.model, args.form)?;
     let units = args.model.units.unwrap_or(aircraft.units);
+    // The axes the models are in: a derivative model's as asked, a trimmed model's body
+    // axes unless stability axes were asked, none for a state-space file's models as given.
+    let axes = if prepared.trim.is_some() {
+        Some(args.model.axes.unwrap_or(Axes::Body))
+    } else {
+        match aircraft.model {
+            Model::StateSpace(_) => None,
+            Model::Derivatives(_) => Some(args.model.axes.unwrap_or(Axes::Stability)),
+        }
+    };
+    let trimmed = prepared.trim.is_some();
     let models = prepared.models;
     let form = match args.form {
         Form::Dimensional => "dimensional",
@@ -115,14 +126,12 @@ pub fn run(args: &LinearizeArgs) -> Result<String, Failure> {
         Format::Table => {
             let heading = flight_condition_line(&aircraft, units);
             let mut out = String::new();
-            let description = match aircraft.model {
-                Model::StateSpace(_) => "as given".to_string(),
-                Model::Derivatives(_) => format!(
-                    "{form}, {:?} axes",
-                    args.model.axes.unwrap_or(Axes::Stability)
-                )
-                .to_lowercase(),
-            };
+            let description = match axes {
+                None => "as given".to_string(),
+                Some(axes) if trimmed => format!("linearized at the trim, {axes:?} axes"),
+                Some(axes) => format!("{form}, {axes:?} axes"),
+            }
+            .to_lowercase();
             for ss in &models {
                 out.push_str(&report::render_tables(&report::state_space_tables(
                     ss,
@@ -144,7 +153,7 @@ pub fn run(args: &LinearizeArgs) -> Result<String, Failure> {
                 aircraft: &aircraft.name,
                 source: aircraft.source.as_deref(),
                 form,
-                axes: args.model.axes.unwrap_or(Axes::Stability),
+                axes,
                 units,
                 flight_condition,
                 models: models.iter().map(report::StateSpaceJson::new).collect(),

@@ -369,9 +369,9 @@ pub struct ModelArgs {
     /// [default: alpha-beta]. Derivative models only.
     #[arg(long, value_parser = choice::<StateSet>(), ignore_case = true)]
     pub states: Option<StateSet>,
-    /// Axis system of the output model (derivatives and states are transformed through the
-    /// reference angle of attack, `reference.alpha_deg`) [default: stability]. Derivative
-    /// models only: trimmed models are in body axes.
+    /// Axis system of the output model: derivative models through the reference angle of
+    /// attack, `reference.alpha_deg` [default: stability]; trimmed models through the trim's
+    /// angle of attack, in straight wings-level flight [default: body].
     #[arg(long, value_parser = choice::<Axes>(), ignore_case = true)]
     pub axes: Option<Axes>,
     /// Output units for lengths and speeds; default: the aircraft file's unit system.
@@ -717,15 +717,20 @@ pub fn load_models(args: &ModelArgs, form: Form) -> Result<(Aircraft, PreparedMo
         units: args.units,
         trim,
     };
-    let prepared = prepare_models(&aircraft, &opts).map_err(condition_failure)?;
+    let mut prepared = prepare_models(&aircraft, &opts).map_err(condition_failure)?;
     let units = args.units.unwrap_or(aircraft.units);
+    if args.axes == Some(Axes::Stability) {
+        prepared = prepared
+            .in_stability_axes(units)
+            .map_err(condition_failure)?;
+    }
     for n in &prepared.notes {
         eprintln!("note: {}", n.describe(units));
     }
-    if prepared.trim.is_some() && (args.axes.is_some() || args.states.is_some()) {
+    if prepared.trim.is_some() && args.states.is_some() {
         eprintln!(
-            "note: --axes and --states apply to derivative models; the trimmed model is \
-             linearized in body axes with states (u, alpha, q, theta)/(beta, p, r, phi)"
+            "note: --states applies to derivative models; the trimmed model's states are \
+             (u, alpha, q, theta)/(beta, p, r, phi)"
         );
     }
     print_trim_warnings(&prepared);

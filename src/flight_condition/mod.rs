@@ -20,8 +20,8 @@ use crate::dynamics::NonlinearModel;
 use crate::effector::ControlRole;
 use crate::error::{Classify, ErrorKind};
 use crate::linear::{
-    Form, LinearizeError, StateSet, convert_units, linearize, nondimensional_models,
-    to_alpha_beta_states, to_body_axes, without_ignorable_states,
+    Form, LinearizeError, StateSet, body_to_stability_axes, convert_units, linearize,
+    nondimensional_models, to_alpha_beta_states, to_body_axes, without_ignorable_states,
 };
 use crate::state_space::StateSpace;
 use crate::transfer::OutputContext;
@@ -116,6 +116,13 @@ pub enum ConditionError {
     /// The analytic linearization failed.
     #[error("{0}")]
     Linearize(#[from] LinearizeError),
+    /// Stability axes were asked of a trim whose flight path is not straight and
+    /// wings-level (the reason).
+    #[error(
+        "stability axes of a trimmed model need straight, wings-level flight without \
+         sideslip, and {0}: use body axes (the default for trimmed models)"
+    )]
+    StabilityAxesCurved(String),
     /// The file defines no model at all.
     #[error("{0}: the file defines no model")]
     NoModel(String),
@@ -191,6 +198,8 @@ pub enum Note {
         alpha_rad: f64,
         /// The longitudinal and lateral blocks are coupled: one full model.
         coupled: bool,
+        /// The axes the models are expressed in (body unless stability axes were asked for).
+        axes: Axes,
     },
     /// State-space files are shown as given: states, axes and form were not applied.
     StateSpaceAsGiven,
@@ -220,9 +229,10 @@ impl Note {
                 bank_rad,
                 alpha_rad,
                 coupled,
+                axes,
             } => format!(
                 "trimmed at V = {:.2} {}, h = {:.0} {}, gamma = {:.2} deg, bank = {:.2} deg \
-                 (alpha = {:.3} deg); numerical linearization, body axes{}",
+                 (alpha = {:.3} deg); numerical linearization, {} axes{}",
                 units.value_from_si(*airspeed_m_s, Dimension::Speed),
                 units.symbol(Dimension::Speed),
                 units.value_from_si(*altitude_m, Dimension::Length),
@@ -230,6 +240,10 @@ impl Note {
                 gamma_rad.to_degrees(),
                 bank_rad.to_degrees(),
                 alpha_rad.to_degrees(),
+                match axes {
+                    Axes::Body => "body",
+                    Axes::Stability => "stability",
+                },
                 if *coupled {
                     "; the longitudinal and lateral blocks are coupled: full model"
                 } else {
@@ -276,11 +290,37 @@ pub struct PreparedModels {
     /// time responses that apply the limits; empty for the airframe.
     pub actuators: Vec<crate::control::Actuator>,
     /// Angle of attack of the models' x axis at the reference (rad): 0 in stability axes,
-    /// the reference α in body axes (`--axes body`, trimmed models).
+    /// the reference α in body axes (`--axes body`; trimmed models unless turned by
+    /// [`PreparedModels::in_stability_axes`]).
     pub alpha_axes_rad: f64,
 }
 
 impl PreparedModels {
+    /// The trimmed models in stability axes at the trim's α₀ and γ₀
+    /// ([`body_to_stability_axes`]; `units`: the models' unit system), for a trim in
+    /// straight, wings-level flight without sideslip; the models unchanged when they are
+    /// not trimmed (a derivative model's axes are a [`ModelOptions`] choice).
+    pub fn in_stability_axes(mut self, units: UnitSystem) -> Result<Self, ConditionError> {
+        let Some(trim) = &self.trim else {
+            return Ok(self);
+        };
+        if let Some(why) = trim.curved() {
+            return Err(ConditionError::StabilityAxesCurved(why));
+        }
+        let airspeed = units.value_from_si(trim.airspeed_m_s, crate::units::Dimension::Speed);
+        let (alpha0, gamma0) = (trim.alpha_rad, trim.gamma_rad);
+        for m in &mut self.models {
+            *m = body_to_stability_axes(m, airspeed, alpha0, gamma0);
+        }
+        for n in &mut self.notes {
+            if let Note::Trimmed { axes, .. } = n {
+                *axes = Axes::Stability;
+            }
+        }
+        self.alpha_axes_rad = 0.0;
+        Ok(self)
+    }
+
     /// The [`OutputContext`] of the derived outputs (γ, n_z, ḣ) of these models, in the
     /// models' unit system `units`: `airspeed` (in `units`) when given, else the flight
     /// condition's; γ_Ref, α₀ and the straight-flight check of the trim for trimmed models.
@@ -421,6 +461,7 @@ pub fn prepare_trimmed(
         bank_rad: trim.bank_rad,
         alpha_rad: trim.alpha_rad,
         coupled: models.len() == 1,
+        axes: Axes::Body,
     });
     finite(PreparedModels {
         models,

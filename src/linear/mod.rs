@@ -13,8 +13,8 @@ pub use derivative_table::{
     DerivativeEntry, DerivativeUnit, Divisor, MassParameters, derivative_table, mass_parameters,
 };
 pub use transform::{
-    StateSet, convert_units, nondimensionalize, to_alpha_beta_states, to_body_axes,
-    without_ignorable_states,
+    StateSet, body_to_stability_axes, convert_units, nondimensionalize, to_alpha_beta_states,
+    to_body_axes, without_ignorable_states,
 };
 
 crate::choice::choice! {

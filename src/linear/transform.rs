@@ -5,7 +5,7 @@
 use nalgebra::DMatrix;
 
 use super::LinearModels;
-use crate::state_space::{Signal, StateSpace};
+use crate::state_space::{Signal, SignalKind, StateSpace};
 use crate::units::{FOOT, UnitSystem};
 
 crate::choice::choice! {
@@ -82,6 +82,47 @@ pub fn to_alpha_beta_states(models: &LinearModels, airspeed: f64, alpha_ref: f64
             .transformed(&long_t, &long_t_inv, long_states),
         lateral: models.lateral.transformed(&lat_t, &lat_t_inv, lat_states),
     }
+}
+
+/// Express a body-axis model in the (u, α)/(β, p, r, φ) states — a nonlinear model trimmed
+/// in straight, wings-level flight without sideslip and linearized — in stability axes at the
+/// reference angle of attack `alpha0` and flight-path angle `gamma0` (rad), `airspeed` in the
+/// unit of its `u` state. The inverse of [`to_body_axes`] followed by
+/// [`to_alpha_beta_states`]: u_s = ΔV = (Δu + V sin α₀ Δα)/cos α₀ (from Δu_b = cos α₀ Δu_s −
+/// sin α₀ Δw_s with Δw_s = V Δα); α, q, θ and β unchanged; p_s = p cos α₀ + r sin α₀,
+/// r_s = −p sin α₀ + r cos α₀ (Durham eq. 3.10); φ_s = φ_b cos θ₀/cos γ₀ with θ₀ = α₀ + γ₀.
+/// States of other kinds (engine, actuators, heading) are unchanged; A_s = T A T⁻¹, B_s = T B.
+pub fn body_to_stability_axes(
+    ss: &StateSpace,
+    airspeed: f64,
+    alpha0: f64,
+    gamma0: f64,
+) -> StateSpace {
+    let n = ss.n_states();
+    let (s, c) = alpha0.sin_cos();
+    let mut t = DMatrix::identity(n, n);
+    let mut t_inv = DMatrix::identity(n, n);
+    let idx = |k| ss.state_index(k);
+    if let (Some(iu), Some(ia)) = (idx(SignalKind::Speed), idx(SignalKind::AngleOfAttack)) {
+        t[(iu, iu)] = 1.0 / c;
+        t[(iu, ia)] = airspeed * s / c;
+        t_inv[(iu, iu)] = c;
+        t_inv[(iu, ia)] = -airspeed * s;
+    }
+    if let (Some(ip), Some(ir)) = (idx(SignalKind::RollRate), idx(SignalKind::YawRate)) {
+        for (m, sign) in [(&mut t, 1.0), (&mut t_inv, -1.0)] {
+            m[(ip, ip)] = c;
+            m[(ip, ir)] = sign * s;
+            m[(ir, ip)] = -sign * s;
+            m[(ir, ir)] = c;
+        }
+    }
+    if let Some(iphi) = idx(SignalKind::Bank) {
+        let bank = (alpha0 + gamma0).cos() / gamma0.cos();
+        t[(iphi, iphi)] = bank;
+        t_inv[(iphi, iphi)] = 1.0 / bank;
+    }
+    ss.transformed(&t, &t_inv, ss.states.clone())
 }
 
 /// Non-dimensionalize dimensional stability-axis models in the (u, α, q, θ)/(β, p, r, φ)

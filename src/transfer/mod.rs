@@ -610,23 +610,7 @@ impl OutputContext {
     pub fn at_trim(mut self, trim: &crate::trim::Trim) -> Self {
         self.gamma_ref_rad = trim.gamma_rad;
         self.alpha_ref_rad = trim.alpha_rad;
-        let deg = |x: f64| format!("{:.3} deg", x.to_degrees());
-        // A level trim's bank and rates are zero to round-off, not exactly.
-        let off = |x: f64| x.abs() > 1e-9;
-        self.curved_reference = if off(trim.bank_rad) {
-            Some(format!("the trim is banked {}", deg(trim.bank_rad)))
-        } else if off(trim.beta_rad) {
-            Some(format!("the trim sideslips {}", deg(trim.beta_rad)))
-        } else if off(trim.turn_rate_rad_s) {
-            Some(format!("the trim turns at {}/s", deg(trim.turn_rate_rad_s)))
-        } else if off(trim.pitch_rate_rad_s) {
-            Some(format!(
-                "the trim pitches at {}/s",
-                deg(trim.pitch_rate_rad_s)
-            ))
-        } else {
-            None
-        };
+        self.curved_reference = trim.curved();
         self
     }
 }

@@ -338,6 +338,30 @@ pub struct Trim {
     pub power_w: f64,
 }
 
+impl Trim {
+    /// Why the reference flight path is not straight and wings-level without sideslip —
+    /// banked, sideslipping, turning or pitching — if it is not (a level trim's bank and
+    /// rates are zero to round-off, not exactly: below 1e-9 counts as zero).
+    pub fn curved(&self) -> Option<String> {
+        let deg = |x: f64| format!("{:.3} deg", x.to_degrees());
+        let off = |x: f64| x.abs() > 1e-9;
+        if off(self.bank_rad) {
+            Some(format!("the trim is banked {}", deg(self.bank_rad)))
+        } else if off(self.beta_rad) {
+            Some(format!("the trim sideslips {}", deg(self.beta_rad)))
+        } else if off(self.turn_rate_rad_s) {
+            Some(format!("the trim turns at {}/s", deg(self.turn_rate_rad_s)))
+        } else if off(self.pitch_rate_rad_s) {
+            Some(format!(
+                "the trim pitches at {}/s",
+                deg(self.pitch_rate_rad_s)
+            ))
+        } else {
+            None
+        }
+    }
+}
+
 /// Trim a model for a flight condition.
 ///
 /// ```

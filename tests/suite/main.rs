@@ -50,6 +50,7 @@ mod simulate_law;
 mod simulate_nesc;
 mod simulate_nonlinear;
 mod simulate_orbital;
+mod stability_axes;
 mod state_space_outputs;
 mod sweep;
 mod sweep_resume;

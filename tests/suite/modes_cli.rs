@@ -207,8 +207,9 @@ fn f16_at_low_speed_is_identified_the_same_by_trim_and_modes() {
 }
 
 #[test]
-fn axes_with_a_trim_are_not_ignored_silently() {
-    // Issue #13 item 7: `--axes stability` with `--trim` was dropped without a word.
+fn axes_and_states_with_a_trim_are_not_ignored_silently() {
+    // Issue #13 item 7: `--axes stability` with `--trim` was dropped without a word. It now
+    // applies (tests/suite/stability_axes.rs) and the note says so; `--states` is noted.
     let out = phugoid()
         .args([
             "modes",
@@ -217,12 +218,18 @@ fn axes_with_a_trim_are_not_ignored_silently() {
             "--speed 502ft/s",
             "--axes",
             "stability",
+            "--states",
+            "velocity",
         ])
         .assert()
         .success();
     let err = String::from_utf8(out.get_output().stderr.clone()).unwrap();
     assert!(
-        err.contains("note: --axes and --states apply to derivative models"),
+        err.contains("numerical linearization, stability axes"),
+        "{err}"
+    );
+    assert!(
+        err.contains("note: --states applies to derivative models"),
         "{err}"
     );
     let out = phugoid()
@@ -230,5 +237,6 @@ fn axes_with_a_trim_are_not_ignored_silently() {
         .assert()
         .success();
     let err = String::from_utf8(out.get_output().stderr.clone()).unwrap();
-    assert!(!err.contains("--axes"), "{err}");
+    assert!(err.contains("numerical linearization, body axes"), "{err}");
+    assert!(!err.contains("--states"), "{err}");
 }
