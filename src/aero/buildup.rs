@@ -262,18 +262,31 @@ impl BuildUp {
         let Some(groups) = self.shared.get(ti) else {
             return t.eval(a, controls);
         };
-        let mut located = [(0usize, 0f64, false); MAX_INPUTS];
-        for (k, &g) in groups.iter().enumerate() {
-            located[k] = match cells[g] {
-                Some(c) => c,
+        let mut cell = |k: usize, g: usize| -> Result<Cell, TableError> {
+            match cells[g] {
+                Some(c) => Ok(c),
                 None => {
                     let c = t.table.locate(k, t.inputs[k].value(a, controls))?;
                     cells[g] = Some(c);
-                    c
+                    Ok(c)
                 }
-            };
+            }
+        };
+        // One and two inputs (every bundled table) without the work array.
+        match *groups.as_slice() {
+            [g0] => Ok(t.table.interpolate(&[cell(0, g0)?])),
+            [g0, g1] => {
+                let c0 = cell(0, g0)?;
+                Ok(t.table.interpolate(&[c0, cell(1, g1)?]))
+            }
+            _ => {
+                let mut located = [(0usize, 0f64, false); MAX_INPUTS];
+                for (k, &g) in groups.iter().enumerate() {
+                    located[k] = cell(k, g)?;
+                }
+                Ok(t.table.interpolate(&located[..groups.len()]))
+            }
         }
-        Ok(t.table.interpolate(&located[..groups.len()]))
     }
 
     /// The first table input outside its breakpoints at this condition, as (table, input

@@ -213,6 +213,15 @@ impl Table {
         if d > MAX_INPUTS {
             return self.eval_general(x);
         }
+        // One and two inputs (every bundled table) without the work array.
+        match *x {
+            [x0] => return Ok(self.interpolate(&[self.locate(0, x0)?])),
+            [x0, x1] => {
+                let c0 = self.locate(0, x0)?;
+                return Ok(self.interpolate(&[c0, self.locate(1, x1)?]));
+            }
+            _ => {}
+        }
         let mut cells = [(0usize, 0f64, false); MAX_INPUTS];
         for k in 0..d {
             cells[k] = self.locate(k, x[k])?;
