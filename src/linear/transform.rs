@@ -91,7 +91,8 @@ pub fn to_alpha_beta_states(models: &LinearModels, airspeed: f64, alpha_ref: f64
 /// [`to_alpha_beta_states`]: u_s = ΔV = (Δu + V sin α₀ Δα)/cos α₀ (from Δu_b = cos α₀ Δu_s −
 /// sin α₀ Δw_s with Δw_s = V Δα); α, q, θ and β unchanged; p_s = p cos α₀ + r sin α₀,
 /// r_s = −p sin α₀ + r cos α₀ (Durham eq. 3.10); φ_s = φ_b cos θ₀/cos γ₀ with θ₀ = α₀ + γ₀.
-/// States of other kinds (engine, actuators, heading) are unchanged; A_s = T A T⁻¹, B_s = T B.
+/// A full model's (u, w) and heading turn too (below). States of other kinds (engine,
+/// actuators, position) are unchanged; A_s = T A T⁻¹, B_s = T B.
 pub fn body_to_stability_axes(
     ss: &StateSpace,
     airspeed: f64,
@@ -103,11 +104,20 @@ pub fn body_to_stability_axes(
     let mut t = DMatrix::identity(n, n);
     let mut t_inv = DMatrix::identity(n, n);
     let idx = |k| ss.state_index(k);
-    if let (Some(iu), Some(ia)) = (idx(SignalKind::Speed), idx(SignalKind::AngleOfAttack)) {
+    let iu = idx(SignalKind::Speed);
+    if let (Some(iu), Some(ia)) = (iu, idx(SignalKind::AngleOfAttack)) {
         t[(iu, iu)] = 1.0 / c;
         t[(iu, ia)] = airspeed * s / c;
         t_inv[(iu, iu)] = c;
         t_inv[(iu, ia)] = -airspeed * s;
+    } else if let (Some(iu), Some(iw)) = (iu, idx(SignalKind::NormalVelocity)) {
+        // A full model's (u, w): u_s = u cos α₀ + w sin α₀, w_s = −u sin α₀ + w cos α₀.
+        for (m, sign) in [(&mut t, 1.0), (&mut t_inv, -1.0)] {
+            m[(iu, iu)] = c;
+            m[(iu, iw)] = sign * s;
+            m[(iw, iu)] = -sign * s;
+            m[(iw, iw)] = c;
+        }
     }
     if let (Some(ip), Some(ir)) = (idx(SignalKind::RollRate), idx(SignalKind::YawRate)) {
         for (m, sign) in [(&mut t, 1.0), (&mut t_inv, -1.0)] {
@@ -121,6 +131,12 @@ pub fn body_to_stability_axes(
         let bank = (alpha0 + gamma0).cos() / gamma0.cos();
         t[(iphi, iphi)] = bank;
         t_inv[(iphi, iphi)] = 1.0 / bank;
+        // A full model's heading: ψ_s = ψ − φ sin α₀/cos γ₀ (the same small rotation
+        // written as 3-2-1 angles of either frame).
+        if let Some(ipsi) = idx(SignalKind::Heading) {
+            t[(ipsi, iphi)] = -s / gamma0.cos();
+            t_inv[(ipsi, iphi)] = s / (gamma0.cos() * bank);
+        }
     }
     ss.transformed(&t, &t_inv, ss.states.clone())
 }

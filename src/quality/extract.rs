@@ -384,7 +384,7 @@ fn roll_time(ss: &StateSpace, opts: &ExtractOptions) -> Result<RollTime, String>
     let sign = roll_sign(ss, ip, il);
     let dt = 0.005;
     let target = requirement.bank_deg.to_radians();
-    // The control is deflected the way that rolls positive (sign of ṗ/δ), so the bank it
+    // The control is deflected the way that rolls positive (`roll_sign`), so the bank it
     // reaches is positive whatever the file's sign convention. The first crossing of the
     // target bank is all that is read: stop there.
     let u = sign * delta_rad / kin;

@@ -192,3 +192,53 @@ fn cli_names_the_axes_and_refuses_a_banked_trim() {
         "{err}"
     );
 }
+
+/// The full body-axis linearization (u, v, w, p, q, r, φ, θ, ψ, position, engine) of the
+/// F-16's 5° climb, turned: the same eigenvalues, ∂u̇_s/∂θ = −g cos γ₀, ∂ẇ_s/∂θ = −g sin γ₀,
+/// and the stability-axis Euler rates φ̇ = p + r tan γ₀, ψ̇ = r/cos γ₀ (θ_s0 = γ₀).
+#[test]
+fn full_model_in_stability_axes_turns_u_w_and_the_heading() {
+    let ac = aircraft::load(&repo_path("aircraft/f16.toml")).unwrap();
+    let m = ac.nonlinear.clone().unwrap();
+    let mut spec = TrimSpec::level(502.0 * FOOT, 5_000.0 * FOOT);
+    spec.gamma_rad = Some(5f64.to_radians());
+    let t = phugoid::trim::trim(&m, &spec).unwrap();
+    let full = phugoid::trim::linearize::linearize(&m, &t.state, &t.controls)
+        .unwrap()
+        .full;
+    let stab = body_to_stability_axes(&full, t.airspeed_m_s, t.alpha_rad, t.gamma_rad);
+    let (g, gamma0) = (m.body.gravity_m_s2, t.gamma_rad);
+    let i = |name: &str| full.states.iter().position(|s| s.name == name).unwrap();
+    let (u, w, p, r, phi, theta, psi) = (
+        i("u"),
+        i("w"),
+        i("p"),
+        i("r"),
+        i("phi"),
+        i("theta"),
+        i("psi"),
+    );
+    let close = |x: f64, want: f64, what: &str| {
+        assert!(
+            (x - want).abs() <= 1e-6 * want.abs().max(1e-3),
+            "{what}: {x} vs {want}"
+        );
+    };
+    close(stab.a[(u, theta)], -g * gamma0.cos(), "du_s/dtheta");
+    close(stab.a[(w, theta)], -g * gamma0.sin(), "dw_s/dtheta");
+    for j in 0..stab.n_states() {
+        let phi_row = [(p, 1.0), (r, gamma0.tan())];
+        let psi_row = [(r, 1.0 / gamma0.cos())];
+        let want = |row: &[(usize, f64)]| row.iter().find(|(k, _)| *k == j).map_or(0.0, |x| x.1);
+        close(stab.a[(phi, j)], want(&phi_row), "phidot");
+        close(stab.a[(psi, j)], want(&psi_row), "psidot");
+    }
+    let mut eb = phugoid::eigen::eigenvalues(&full.a).unwrap();
+    let mut es = phugoid::eigen::eigenvalues(&stab.a).unwrap();
+    for e in [&mut eb, &mut es] {
+        e.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+    }
+    for (x, y) in eb.iter().zip(&es) {
+        assert!((x - y).norm() < 1e-8 * x.norm().max(1.0), "{x} vs {y}");
+    }
+}
