@@ -420,3 +420,64 @@ fn time_to_bank_through_an_actuator_by_hand() {
         assert!((t - by_hand).abs() < 1e-6, "L = {l}: {t} vs {by_hand}");
     }
 }
+
+/// The actuated roll above with a round-off ṗ/δa of the wrong sign, 1e-12 against B's
+/// largest entry 10 (below 1e-12 of it, it does not decide the sign): L = ±3 still bank to 60°
+/// in 2.596528 s (read as the sign, it would roll both away).
+#[test]
+fn a_round_off_roll_rate_entry_does_not_decide_the_sign() {
+    for l in [3.0, -3.0] {
+        let ss = model(
+            "lateral",
+            &[
+                ("beta", "rad"),
+                ("p", "deg/s"),
+                ("phi", "deg"),
+                ("da", "deg"),
+            ],
+            &[("aileron", "deg")],
+            &actuated(l),
+            &[0.0, -l.signum() * 1e-12, 0.0, 10.0],
+        );
+        let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
+        let t = d.roll_time.unwrap().time_s;
+        let t = t.unwrap_or_else(|| panic!("L = {l}: 60° not reached"));
+        assert!((t - 2.596528).abs() < 1e-6, "L = {l}: {t}");
+    }
+}
+
+/// Nine first-order lags (τ = 0.1 s) between the aileron and the roll rate: the first
+/// nonzero Markov parameter C_p A⁹ B has the sign of L, found with the powers of A
+/// normalized at each step (unnormalized, B's 10 and A's 10s would overflow on the way).
+/// L = ±3 bank the same: the same time, reached within the 10 s simulated.
+#[test]
+fn time_to_bank_through_nine_lags_is_the_same_for_either_sign() {
+    let time = |l: f64| {
+        // States β, p, φ, a1 … a9: ṗ = −2p + L a1, ȧ_k = 10(a_{k+1} − a_k), ȧ9 = 10(u − a9).
+        let n = 12;
+        let mut a = vec![0.0; n * n];
+        let mut at = |i: usize, j: usize, v: f64| a[i * n + j] = v;
+        at(0, 0, -1.0);
+        at(1, 1, -2.0);
+        at(1, 3, l);
+        at(2, 1, 1.0);
+        for k in 3..n {
+            at(k, k, -10.0);
+            if k + 1 < n {
+                at(k, k + 1, 10.0);
+            }
+        }
+        let mut b = vec![0.0; n];
+        b[n - 1] = 10.0;
+        let mut states = vec![("beta", "rad"), ("p", "deg/s"), ("phi", "deg")];
+        let lags: Vec<String> = (1..=9).map(|k| format!("a{k}")).collect();
+        states.extend(lags.iter().map(|s| (s.as_str(), "deg")));
+        let ss = model("lateral", &states, &[("aileron", "deg")], &a, &b);
+        let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
+        d.roll_time.unwrap().time_s
+    };
+    let (up, down) = (time(3.0), time(-3.0));
+    let up = up.expect("L = 3 reaches 60°");
+    assert!(up > 2.596528 + 0.5, "the lags delay the bank: {up}");
+    assert_eq!(down, Some(up));
+}
