@@ -108,7 +108,8 @@ pub fn run(args: &LinearizeArgs) -> Result<String, Failure> {
     let units = args.model.units.unwrap_or(aircraft.units);
     // The axes the models are in: a derivative model's as asked, a trimmed model's body
     // axes unless stability axes were asked, none for a state-space file's models as given.
-    let axes = if prepared.trim.is_some() {
+    let trimmed = prepared.trim.is_some();
+    let axes = if trimmed {
         Some(args.model.axes.unwrap_or(Axes::Body))
     } else {
         match aircraft.model {
@@ -116,7 +117,6 @@ pub fn run(args: &LinearizeArgs) -> Result<String, Failure> {
             Model::Derivatives(_) => Some(args.model.axes.unwrap_or(Axes::Stability)),
         }
     };
-    let trimmed = prepared.trim.is_some();
     let models = prepared.models;
     let form = match args.form {
         Form::Dimensional => "dimensional",

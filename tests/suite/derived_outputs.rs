@@ -162,7 +162,8 @@ fn check_rows(
     }
 }
 
-fn f16_climb() -> (Aircraft, NonlinearModel, TrimSpec) {
+/// The nonlinear F-16 and a 5° climb at 502 ft/s, 5,000 ft.
+pub(crate) fn f16_climb() -> (Aircraft, NonlinearModel, TrimSpec) {
     let ac = aircraft::load(&repo_path("aircraft/f16.toml")).unwrap();
     let m = ac.nonlinear.clone().unwrap();
     let mut spec = TrimSpec::level(502.0 * FOOT, 5_000.0 * FOOT);

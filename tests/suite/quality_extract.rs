@@ -373,15 +373,28 @@ fn step_roll_of_an_aileron_reaching_the_roll_rate_through_sideslip_rolls_the_rig
     assert!((ratio - (1.0 - (-0.5f64).exp())).abs() < 1e-9, "{ratio}");
 }
 
-/// A of the actuated roll below, row-major: β decoupled, ṗ = −2p + L δa, φ̇ = p, δ̇a = −10 δa.
+/// The actuated roll below: states β (decoupled), p (deg/s), φ (deg), δa (deg) with
+/// ṗ = −2p + L δa + `b_p` u, φ̇ = p, δ̇a = 10(u − δa).
 #[rustfmt::skip]
-fn actuated(l: f64) -> [f64; 16] {
-    [
-        -1.0, 0.0, 0.0, 0.0,
-        0.0, -2.0, 0.0, l,
-        0.0, 1.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, -10.0,
-    ]
+fn actuated(l: f64, b_p: f64) -> StateSpace {
+    model(
+        "lateral",
+        &[("beta", "rad"), ("p", "deg/s"), ("phi", "deg"), ("da", "deg")],
+        &[("aileron", "deg")],
+        &[
+            -1.0, 0.0, 0.0, 0.0,
+            0.0, -2.0, 0.0, l,
+            0.0, 1.0, 0.0, 0.0,
+            0.0, 0.0, 0.0, -10.0,
+        ],
+        &[0.0, b_p, 0.0, 10.0],
+    )
+}
+
+/// The 3.3.4 time to bank (Class I, Category A: 60°) with ±20° of aileron.
+fn time_to_bank(ss: StateSpace) -> Option<f64> {
+    let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
+    d.roll_time.unwrap().time_s
 }
 
 /// 3.3.4 through a first-order actuator: states β (rad, decoupled), p (deg/s), φ (deg), δa (deg) with
@@ -402,20 +415,7 @@ fn time_to_bank_through_an_actuator_by_hand() {
     let by_hand = 0.5 * (lo + hi);
     assert!((by_hand - 2.596528).abs() < 5e-7, "{by_hand}");
     for l in [3.0, -3.0] {
-        let ss = model(
-            "lateral",
-            &[
-                ("beta", "rad"),
-                ("p", "deg/s"),
-                ("phi", "deg"),
-                ("da", "deg"),
-            ],
-            &[("aileron", "deg")],
-            &actuated(l),
-            &[0.0, 0.0, 0.0, 10.0],
-        );
-        let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
-        let t = d.roll_time.unwrap().time_s;
+        let t = time_to_bank(actuated(l, 0.0));
         let t = t.unwrap_or_else(|| panic!("L = {l}: 60° not reached"));
         assert!((t - by_hand).abs() < 1e-6, "L = {l}: {t} vs {by_hand}");
     }
@@ -427,20 +427,7 @@ fn time_to_bank_through_an_actuator_by_hand() {
 #[test]
 fn a_round_off_roll_rate_entry_does_not_decide_the_sign() {
     for l in [3.0, -3.0] {
-        let ss = model(
-            "lateral",
-            &[
-                ("beta", "rad"),
-                ("p", "deg/s"),
-                ("phi", "deg"),
-                ("da", "deg"),
-            ],
-            &[("aileron", "deg")],
-            &actuated(l),
-            &[0.0, -l.signum() * 1e-12, 0.0, 10.0],
-        );
-        let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
-        let t = d.roll_time.unwrap().time_s;
+        let t = time_to_bank(actuated(l, -l.signum() * 1e-12));
         let t = t.unwrap_or_else(|| panic!("L = {l}: 60° not reached"));
         assert!((t - 2.596528).abs() < 1e-6, "L = {l}: {t}");
     }
@@ -472,9 +459,7 @@ fn time_to_bank_through_nine_lags_is_the_same_for_either_sign() {
         let mut states = vec![("beta", "rad"), ("p", "deg/s"), ("phi", "deg")];
         let lags: Vec<String> = (1..=9).map(|k| format!("a{k}")).collect();
         states.extend(lags.iter().map(|s| (s.as_str(), "deg")));
-        let ss = model("lateral", &states, &[("aileron", "deg")], &a, &b);
-        let d = extract(&[ss], &options(None, Some(20f64.to_radians())));
-        d.roll_time.unwrap().time_s
+        time_to_bank(model("lateral", &states, &[("aileron", "deg")], &a, &b))
     };
     let (up, down) = (time(3.0), time(-3.0));
     let up = up.expect("L = 3 reaches 60°");

@@ -10,12 +10,12 @@
 //! * through the CLI: the note and the JSON name the axes, a banked trim is refused.
 
 use crate::common::{repo_path, run};
+use crate::derived_outputs::f16_climb;
 use phugoid::aircraft::{self, Axes, Model};
 use phugoid::flight_condition::{ModelOptions, prepare_models, prepare_trimmed};
 use phugoid::linear::body_to_stability_axes;
 use phugoid::state_space::StateSpace;
-use phugoid::trim::TrimSpec;
-use phugoid::units::{Dimension, FOOT, UnitSystem};
+use phugoid::units::{Dimension, UnitSystem};
 
 fn assert_same(a: &StateSpace, b: &StateSpace, tol: f64) {
     assert_eq!(a.states, b.states);
@@ -23,6 +23,26 @@ fn assert_same(a: &StateSpace, b: &StateSpace, tol: f64) {
         let scale = y.amax().max(1.0);
         let diff = (x - y).amax();
         assert!(diff <= tol * scale, "{}: {diff:e}\n{x}\n{y}", a.name);
+    }
+}
+
+/// `x` within 1e-6 of `want` (relative; absolute below 1e-3).
+fn close(x: f64, want: f64, what: &str) {
+    assert!(
+        (x - want).abs() <= 1e-6 * want.abs().max(1e-3),
+        "{what}: {x} vs {want}"
+    );
+}
+
+/// The eigenvalues of `a` and `b`, sorted, within `tol` (relative; absolute below 1).
+fn assert_same_eigenvalues(a: &StateSpace, b: &StateSpace, tol: f64) {
+    let sorted = |m: &StateSpace| {
+        let mut e = phugoid::eigen::eigenvalues(&m.a).unwrap();
+        e.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+        e
+    };
+    for (x, y) in sorted(a).iter().zip(&sorted(b)) {
+        assert!((x - y).norm() < tol * x.norm().max(1.0), "{x} vs {y}");
     }
 }
 
@@ -58,10 +78,7 @@ fn a4_body_axis_model_turned_back_is_the_stability_axis_model() {
 
 #[test]
 fn f16_climb_in_stability_axes_has_the_stability_axis_kinematics() {
-    let ac = aircraft::load(&repo_path("aircraft/f16.toml")).unwrap();
-    let m = ac.nonlinear.clone().unwrap();
-    let mut spec = TrimSpec::level(502.0 * FOOT, 5_000.0 * FOOT);
-    spec.gamma_rad = Some(5f64.to_radians());
+    let (_, m, spec) = f16_climb();
     let body = prepare_trimmed(&m, &spec, UnitSystem::Si, None).unwrap();
     let stab = body.clone().in_stability_axes(UnitSystem::Si).unwrap();
     let t = body.trim.clone().unwrap();
@@ -77,12 +94,6 @@ fn f16_climb_in_stability_axes_has_the_stability_axis_kinematics() {
     let (long_b, long) = (&body.models[0], &stab.models[0]);
     let names: Vec<&str> = long.states.iter().map(|s| s.name.as_str()).collect();
     assert_eq!(&names[..4], ["u", "alpha", "q", "theta"]);
-    let close = |x: f64, want: f64, what: &str| {
-        assert!(
-            (x - want).abs() <= 1e-6 * want.abs().max(1e-3),
-            "{what}: {x} vs {want}"
-        );
-    };
     close(long.a[(0, 3)], -g * gamma0.cos(), "dVdot/dtheta");
     close(long_b.a[(0, 3)], -g * theta0.cos(), "body dudot/dtheta");
     close(long.a[(1, 3)], -g * gamma0.sin() / v, "dalphadot/dtheta");
@@ -97,14 +108,7 @@ fn f16_climb_in_stability_axes_has_the_stability_axis_kinematics() {
         close(lat.a[(3, j)], want, "phidot");
     }
     for (b, s) in body.models.iter().zip(&stab.models) {
-        let mut eb = phugoid::eigen::eigenvalues(&b.a).unwrap();
-        let mut es = phugoid::eigen::eigenvalues(&s.a).unwrap();
-        for e in [&mut eb, &mut es] {
-            e.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
-        }
-        for (x, y) in eb.iter().zip(&es) {
-            assert!((x - y).norm() < 1e-9 * x.norm().max(1.0), "{x} vs {y}");
-        }
+        assert_same_eigenvalues(b, s, 1e-9);
     }
 }
 
@@ -198,10 +202,7 @@ fn cli_names_the_axes_and_refuses_a_banked_trim() {
 /// and the stability-axis Euler rates φ̇ = p + r tan γ₀, ψ̇ = r/cos γ₀ (θ_s0 = γ₀).
 #[test]
 fn full_model_in_stability_axes_turns_u_w_and_the_heading() {
-    let ac = aircraft::load(&repo_path("aircraft/f16.toml")).unwrap();
-    let m = ac.nonlinear.clone().unwrap();
-    let mut spec = TrimSpec::level(502.0 * FOOT, 5_000.0 * FOOT);
-    spec.gamma_rad = Some(5f64.to_radians());
+    let (_, m, spec) = f16_climb();
     let t = phugoid::trim::trim(&m, &spec).unwrap();
     let full = phugoid::trim::linearize::linearize(&m, &t.state, &t.controls)
         .unwrap()
@@ -218,12 +219,6 @@ fn full_model_in_stability_axes_turns_u_w_and_the_heading() {
         i("theta"),
         i("psi"),
     );
-    let close = |x: f64, want: f64, what: &str| {
-        assert!(
-            (x - want).abs() <= 1e-6 * want.abs().max(1e-3),
-            "{what}: {x} vs {want}"
-        );
-    };
     close(stab.a[(u, theta)], -g * gamma0.cos(), "du_s/dtheta");
     close(stab.a[(w, theta)], -g * gamma0.sin(), "dw_s/dtheta");
     for j in 0..stab.n_states() {
@@ -233,12 +228,5 @@ fn full_model_in_stability_axes_turns_u_w_and_the_heading() {
         close(stab.a[(phi, j)], want(&phi_row), "phidot");
         close(stab.a[(psi, j)], want(&psi_row), "psidot");
     }
-    let mut eb = phugoid::eigen::eigenvalues(&full.a).unwrap();
-    let mut es = phugoid::eigen::eigenvalues(&stab.a).unwrap();
-    for e in [&mut eb, &mut es] {
-        e.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
-    }
-    for (x, y) in eb.iter().zip(&es) {
-        assert!((x - y).norm() < 1e-8 * x.norm().max(1.0), "{x} vs {y}");
-    }
+    assert_same_eigenvalues(&full, &stab, 1e-8);
 }
