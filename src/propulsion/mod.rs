@@ -159,12 +159,11 @@ impl Engine {
                 table.eval(a, &c)?
             }
             ThrustModel::StevensLewis { idle, mil, max } => {
-                let t_mil = mil.eval(a, controls)?;
                 if level < 50.0 {
-                    let t_idle = idle.eval(a, controls)?;
+                    let (t_mil, t_idle) = mil.eval_pair(idle, a, controls)?;
                     t_idle + (t_mil - t_idle) * level * 0.02
                 } else {
-                    let t_max = max.eval(a, controls)?;
+                    let (t_mil, t_max) = mil.eval_pair(max, a, controls)?;
                     t_mil + (t_max - t_mil) * (level - 50.0) * 0.02
                 }
             }

@@ -235,19 +235,9 @@ impl Table {
         // One and two inputs (every bundled table) in straight lines: the corners, weights
         // and sums of the general loop below, in its order.
         match *cells {
-            [(i, t, false)] => corner_sum(&[(1.0 - t, i), (t, i + 1)], &self.values),
+            [(i, t, false)] => linear(&self.values, i, t),
             [(i0, t0, false), (i1, t1, false)] => {
-                let n1 = self.breakpoints[1].len();
-                let base = i0 * n1 + i1;
-                corner_sum(
-                    &[
-                        ((1.0 - t0) * (1.0 - t1), base),
-                        (t0 * (1.0 - t1), base + n1),
-                        ((1.0 - t0) * t1, base + 1),
-                        (t0 * t1, base + n1 + 1),
-                    ],
-                    &self.values,
-                )
+                bilinear(&self.values, self.breakpoints[1].len(), (i0, t0), (i1, t1))
             }
             _ => self.interpolate_general(cells),
         }
@@ -320,41 +310,97 @@ impl Table {
     /// Cell (lower index), fraction and "single breakpoint" flag of input `k` at `x`, with
     /// the edge policy applied.
     pub fn locate(&self, k: usize, x: f64) -> Result<Cell, TableError> {
+        if let Some(c) = self.try_locate(k, x) {
+            return Ok(c);
+        }
         if !x.is_finite() {
             return Err(TableError::InputNotFinite { input: k, value: x });
         }
         let bp = &self.breakpoints[k];
+        Err(TableError::OutOfRange {
+            table: self.name.clone(),
+            input: k,
+            value: x,
+            lo: bp[0],
+            hi: bp[bp.len() - 1],
+        })
+    }
+
+    /// [`Table::locate`] without the reason for a failure: `None` for a non-finite input, or
+    /// one outside the breakpoints of a table whose edge policy is an error.
+    #[inline(always)]
+    pub fn try_locate(&self, k: usize, x: f64) -> Option<Cell> {
+        if !x.is_finite() {
+            return None;
+        }
+        let bp = &self.breakpoints[k];
         let n = bp.len();
         if n == 1 {
-            return Ok((0, 0.0, true));
+            return Some((0, 0.0, true));
         }
-        let (lo, hi) = (bp[0], bp[n - 1]);
-        if (x < lo || x > hi) && self.edge == Edge::Error {
-            return Err(TableError::OutOfRange {
-                table: self.name.clone(),
-                input: k,
-                value: x,
-                lo,
-                hi,
-            });
+        if (x < bp[0] || x > bp[n - 1]) && self.edge == Edge::Error {
+            return None;
         }
-        // Index of the cell: the last i with bp[i] <= x, limited to 0..=n-2.
-        let i = match bp.partition_point(|&b| b <= x) {
-            0 => 0,
-            p => (p - 1).min(n - 2),
-        };
+        let i = cell_index(bp, x);
         let mut t = (x - bp[i]) / (bp[i + 1] - bp[i]);
         if self.edge == Edge::Clamp {
             t = t.clamp(0.0, 1.0);
         }
-        Ok((i, t, false))
+        Some((i, t, false))
     }
 }
 
-/// Σ w·f over the corners (weight, offset), skipping zero weights as the general loop does.
-fn corner_sum(corners: &[(f64, usize)], values: &[f64]) -> f64 {
+/// Index of the cell of `x` in the strictly increasing `bp` (at least two breakpoints): the
+/// last i with bp[i] ≤ x, limited to 0..=n−2. Guessed from the ends as for equal spacing
+/// (every bundled table) and corrected by a step either way, else found by bisection: the
+/// same index either way.
+#[inline(always)]
+fn cell_index(bp: &[f64], x: f64) -> usize {
+    let n = bp.len();
+    let (lo, hi) = (bp[0], bp[n - 1]);
+    // `as` saturates: a negative or NaN guess is 0 (x is finite; the span may overflow).
+    let mut i = (((x - lo) / (hi - lo) * (n - 1) as f64) as usize).min(n - 2);
+    if i + 2 < n && bp[i + 1] <= x {
+        i += 1;
+    } else if i > 0 && bp[i] > x {
+        i -= 1;
+    }
+    if (i == 0 || bp[i] <= x) && (i + 2 == n || bp[i + 1] > x) {
+        return i;
+    }
+    match bp.partition_point(|&b| b <= x) {
+        0 => 0,
+        p => (p - 1).min(n - 2),
+    }
+}
+
+/// The one-input interpolant in the cell `i` at fraction `t`: Σ w·f over its two corners,
+/// skipping zero weights as the general loop does (the same value, bit for bit).
+#[inline(always)]
+pub fn linear(values: &[f64], i: usize, t: f64) -> f64 {
     let mut sum = 0.0;
-    for &(w, offset) in corners {
+    if 1.0 - t != 0.0 {
+        sum += (1.0 - t) * values[i];
+    }
+    if t != 0.0 {
+        sum += t * values[i + 1];
+    }
+    sum
+}
+
+/// The two-input interpolant (second input fastest, `n1` breakpoints) in the cell
+/// `(i0, t0), (i1, t1)`: the general loop's four corners, weights and sums, in its order.
+#[inline(always)]
+pub fn bilinear(values: &[f64], n1: usize, (i0, t0): (usize, f64), (i1, t1): (usize, f64)) -> f64 {
+    let base = i0 * n1 + i1;
+    let corners = [
+        ((1.0 - t0) * (1.0 - t1), base),
+        (t0 * (1.0 - t1), base + n1),
+        ((1.0 - t0) * t1, base + 1),
+        (t0 * t1, base + n1 + 1),
+    ];
+    let mut sum = 0.0;
+    for (w, offset) in corners {
         if w != 0.0 {
             sum += w * values[offset];
         }
@@ -565,6 +611,40 @@ mod tests {
         }
         let t = Table::new("3d", vec![xs, ys, zs], v, Edge::Clamp).unwrap();
         assert!((t.eval(&[0.3, 3.3, 0.2]).unwrap() - f(0.3, 3.3, 0.2)).abs() < 1e-12);
+    }
+
+    /// The guessed cell index is bisection's, on equal and unequal spacings, at and between
+    /// the breakpoints, outside them, and for spans that overflow.
+    #[test]
+    fn cell_index_is_the_bisection_index() {
+        let bisect = |bp: &[f64], x: f64| match bp.partition_point(|&b| b <= x) {
+            0 => 0,
+            p => (p - 1).min(bp.len() - 2),
+        };
+        let grids: Vec<Vec<f64>> = vec![
+            vec![0.0, 1.0],
+            (0..12).map(|i| -10.0 + 5.0 * i as f64).collect(),
+            (0..7).map(|i| (i as f64).powi(3) * 0.1 - 3.0).collect(),
+            vec![-1e300, 0.0, 1e-300, 1.0, 1e300],
+            (0..40).map(|i| (1.3f64).powi(i) - 20.0).collect(),
+        ];
+        for bp in &grids {
+            let mut xs: Vec<f64> = bp.clone();
+            for w in bp.windows(2) {
+                xs.extend([0.25, 0.5, 0.999].map(|f| w[0] + f * (w[1] - w[0])));
+            }
+            let (lo, hi) = (bp[0], bp[bp.len() - 1]);
+            xs.extend([
+                lo - 1.0,
+                hi + 1.0,
+                lo - 1e3 * (hi - lo).min(1e300),
+                f64::MAX,
+                f64::MIN,
+            ]);
+            for x in xs {
+                assert_eq!(cell_index(bp, x), bisect(bp, x), "{bp:?} at {x}");
+            }
+        }
     }
 
     #[test]

@@ -186,7 +186,7 @@ pub fn check(model: &NonlinearModel, t: &Trim) -> Vec<TrimWarning> {
                 });
             }
         }
-        AeroModel::BuildUp(b) => outside_tables(model, t, b.tables.iter(), &mut out),
+        AeroModel::BuildUp(b) => outside_tables(model, t, b.tables().iter(), &mut out),
     }
     // Engine tables (e.g. the F-16's thrust vs Mach and altitude).
     let engine_tables = model.engines.iter().flat_map(|e| match &e.thrust {

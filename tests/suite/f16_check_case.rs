@@ -148,7 +148,7 @@ fn build_up(m: &NonlinearModel) -> &phugoid::aero::BuildUp {
 fn table(m: &NonlinearModel, name: &str, x: &[f64]) -> f64 {
     let b = build_up(m);
     let t = b
-        .tables
+        .tables()
         .iter()
         .find(|t| t.table.name == name)
         .unwrap_or_else(|| panic!("table {name}"));

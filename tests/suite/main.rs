@@ -1,5 +1,6 @@
 //! phugoid's integration tests, one binary (faster to build and link than one per file).
 
+mod aero_buildup;
 mod aircraft_files;
 mod aircraft_schema;
 mod allocation;

@@ -231,7 +231,7 @@ fn the_cli_reads_the_same_tables_as_the_nonlinear_model() {
         panic!("build-up expected");
     };
     let model = |name: &str| {
-        &b.tables
+        &b.tables()
             .iter()
             .find(|t| t.table.name == name)
             .expect("table")

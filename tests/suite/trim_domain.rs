@@ -25,7 +25,9 @@ fn drop_thrust_tables(model: &mut phugoid::dynamics::NonlinearModel) {
     let phugoid::aero::AeroModel::BuildUp(b) = &mut model.aero else {
         panic!("the F-16 aerodynamics are a build-up")
     };
-    b.tables.retain(|t| !t.table.name.starts_with("thrust"));
+    let mut tables = b.tables().to_vec();
+    tables.retain(|t| !t.table.name.starts_with("thrust"));
+    *b = phugoid::aero::BuildUp::new(tables, b.axes(), b.terms().clone());
 }
 
 fn a4_text() -> String {
@@ -446,13 +448,15 @@ fn a_control_s_table_scale_is_named_as_degrees_only_when_it_is_one() {
         let phugoid::aero::AeroModel::BuildUp(b) = &mut m.aero else {
             panic!("the F-16 aerodynamics are a build-up")
         };
-        for bound in &mut b.tables {
+        let mut tables = b.tables().to_vec();
+        for bound in &mut tables {
             for var in &mut bound.inputs {
                 if let Var::Control { index: 1, scale } = var {
                     *scale = factor;
                 }
             }
         }
+        *b = phugoid::aero::BuildUp::new(tables, b.axes(), b.terms().clone());
         trim::domain::check(&m, &t)
             .into_iter()
             .map(|w| match w {

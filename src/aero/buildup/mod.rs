@@ -6,8 +6,10 @@ use serde::Serialize;
 use super::{AirData, BodyCoefficients};
 use crate::tables::{Cell, MAX_INPUTS, Table, TableError};
 
+mod plan;
+
 /// Shared table inputs located once per evaluation, at most this many (more: none shared).
-const MAX_SHARED: usize = 16;
+const MAX_SHARED: usize = 64;
 
 /// A variable that a table input or a term factor may name. Names carry their unit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -154,6 +156,31 @@ impl BoundTable {
     }
 }
 
+impl BoundTable {
+    /// This table and `other` at this condition, their inputs located once when the two
+    /// share their variables, breakpoints and edge policy (the engine's thrust tables): the
+    /// same values as two calls of [`BoundTable::eval`].
+    pub fn eval_pair(
+        &self,
+        other: &BoundTable,
+        a: &AirData,
+        controls: &[f64],
+    ) -> Result<(f64, f64), TableError> {
+        let (s, o) = (&self.table, &other.table);
+        let same_grid = self.inputs == other.inputs
+            && s.breakpoints == o.breakpoints
+            && s.edge == o.edge
+            && self.inputs.len() == 2
+            && s.dimension() == 2;
+        if !same_grid {
+            return Ok((self.eval(a, controls)?, other.eval(a, controls)?));
+        }
+        let c0 = s.locate(0, self.inputs[0].value(a, controls))?;
+        let c1 = s.locate(1, self.inputs[1].value(a, controls))?;
+        Ok((s.interpolate(&[c0, c1]), o.interpolate(&[c0, c1])))
+    }
+}
+
 /// One term of a coefficient: gain × Π factors × Π tables.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Term {
@@ -177,22 +204,26 @@ pub enum ForceAxes {
 }
 
 /// Coefficients as sums of terms (index order CX|CD, CY, CZ|CL, Cl, Cm, Cn). Build it
-/// with [`BuildUp::new`], which finds the inputs the tables share; the fields are read-only
-/// after that.
+/// with [`BuildUp::new`], which finds the inputs the tables share and compiles the terms for
+/// evaluation; read it with [`BuildUp::tables`], [`BuildUp::axes`] and [`BuildUp::terms`]
+/// (a changed build-up is a new one).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BuildUp {
     /// The breakpoint tables the terms refer to by index.
-    pub tables: Vec<BoundTable>,
+    tables: Vec<BoundTable>,
     /// Axes of the force coefficients: body (C_X, C_Z) or stability (C_D, C_L).
-    pub axes: ForceAxes,
+    axes: ForceAxes,
     /// Terms of the six coefficients; an empty list is a zero coefficient.
-    pub coefficients: [Vec<Term>; 6],
+    coefficients: [Vec<Term>; 6],
     /// For each table, for each input, its shared input (empty: nothing shared).
     #[serde(skip)]
     shared: Vec<Vec<usize>>,
     /// Whether any term depends on α̇.
     #[serde(skip)]
     alpha_dot: bool,
+    /// The build-up compiled for evaluation (none: evaluated term by term).
+    #[serde(skip)]
+    plan: Option<plan::Plan>,
 }
 
 /// The shared inputs of tables: inputs fed by the same variable, with the same breakpoints
@@ -235,13 +266,30 @@ impl BuildUp {
             .flatten()
             .any(|t| t.factors.iter().any(uses))
             || tables.iter().any(|t| t.inputs.iter().any(uses));
+        let shared = shared_inputs(&tables);
         BuildUp {
-            shared: shared_inputs(&tables),
+            plan: plan::Plan::new(&tables, &shared, &coefficients),
+            shared,
             tables,
             axes,
             coefficients,
             alpha_dot,
         }
+    }
+
+    /// The breakpoint tables the terms refer to by index.
+    pub fn tables(&self) -> &[BoundTable] {
+        &self.tables
+    }
+
+    /// Axes of the force coefficients: body (C_X, C_Z) or stability (C_D, C_L).
+    pub fn axes(&self) -> ForceAxes {
+        self.axes
+    }
+
+    /// Terms of the six coefficients (index order CX|CD, CY, CZ|CL, Cl, Cm, Cn).
+    pub fn terms(&self) -> &[Vec<Term>; 6] {
+        &self.coefficients
     }
 
     /// Whether any term depends on α̇ (then the equations of motion are implicit in α̇).
@@ -316,6 +364,20 @@ impl BuildUp {
         a: &AirData,
         controls: &[f64],
     ) -> Result<BodyCoefficients, TableError> {
+        let c = match self
+            .plan
+            .as_ref()
+            .and_then(|p| p.eval(&self.tables, a, controls))
+        {
+            Some(c) => c,
+            None => self.coefficients_by_term(a, controls)?,
+        };
+        Ok(self.in_body_axes(c, a))
+    }
+
+    /// The six coefficients in the build-up's axes, term by term (each shared input located
+    /// once, each table interpolated once): the definition that the compiled plan follows.
+    fn coefficients_by_term(&self, a: &AirData, controls: &[f64]) -> Result<[f64; 6], TableError> {
         let mut c = [0.0; 6];
         let mut table_values: [Option<f64>; 32] = [None; 32];
         let mut cells: [Option<Cell>; MAX_SHARED] = [None; MAX_SHARED];
@@ -346,6 +408,12 @@ impl BuildUp {
             }
             c[k] = sum;
         }
+        Ok(c)
+    }
+
+    /// Coefficients in the build-up's axes (index order CX|CD, CY, CZ|CL, Cl, Cm, Cn) in body
+    /// axes.
+    fn in_body_axes(&self, c: [f64; 6], a: &AirData) -> BodyCoefficients {
         let (cx, cz) = match self.axes {
             ForceAxes::Body => (c[0], c[2]),
             ForceAxes::Stability => {
@@ -354,14 +422,14 @@ impl BuildUp {
                 (-cd * co + cl * s, -cd * s - cl * co)
             }
         };
-        Ok(BodyCoefficients {
+        BodyCoefficients {
             cx,
             cy: c[1],
             cz,
             c_roll: c[3],
             cm: c[4],
             cn: c[5],
-        })
+        }
     }
 }
 
@@ -397,6 +465,161 @@ mod tests {
             table: Table::new(name, bps, values, edge).unwrap(),
             inputs,
         }
+    }
+
+    /// A pair on different grids is evaluated one by one, failing where either fails; on
+    /// one grid each value is its table's.
+    #[test]
+    fn a_pair_of_tables_fails_where_either_does() {
+        let alpha = vec![0.0, 10.0];
+        let grid = vec![alpha.clone(), vec![-1.0, 1.0]];
+        let inputs = vec![Var::AlphaDeg, Var::Mach];
+        let strict = table("s", vec![alpha.clone()], Edge::Error, vec![Var::AlphaDeg]);
+        let loose = table("l", vec![alpha], Edge::Linear, vec![Var::AlphaDeg]);
+        let mut two = table("t", grid.clone(), Edge::Linear, inputs.clone());
+        two.table.values = vec![1.0, 2.0, 3.0, 5.0];
+        let other = table("o", grid, Edge::Linear, inputs);
+        let a = air(15.0, 0.0);
+        assert!(loose.eval_pair(&strict, &a, &[]).is_err());
+        assert!(strict.eval_pair(&loose, &a, &[]).is_err());
+        let each = (loose.eval(&a, &[]).unwrap(), loose.eval(&a, &[]).unwrap());
+        assert_eq!(loose.eval_pair(&loose, &a, &[]).unwrap(), each);
+        let each = (two.eval(&a, &[]).unwrap(), other.eval(&a, &[]).unwrap());
+        assert_eq!(two.eval_pair(&other, &a, &[]).unwrap(), each);
+        assert!(each.0 != each.1);
+    }
+
+    /// Tables with a single breakpoint in an input (constant in it) go through the general
+    /// interpolation, and the plan still gives the terms' values.
+    #[test]
+    fn single_breakpoint_inputs_in_the_plan() {
+        let alpha: Vec<f64> = (0..6).map(|i| -5.0 + 4.0 * i as f64).collect();
+        let tables = vec![
+            table("flat", vec![vec![3.0]], Edge::Error, vec![Var::AlphaDeg]),
+            table("a", vec![alpha.clone()], Edge::Clamp, vec![Var::AlphaDeg]),
+            table(
+                "b",
+                vec![vec![0.0], alpha.clone()],
+                Edge::Linear,
+                vec![Var::Mach, Var::AlphaDeg],
+            ),
+            table(
+                "c",
+                vec![alpha.clone(), vec![0.2]],
+                Edge::Linear,
+                vec![Var::AlphaDeg, Var::Mach],
+            ),
+        ];
+        let term = |t: usize| Term {
+            gain: 2.0,
+            factors: vec![Var::Phat],
+            tables: vec![t, 1],
+        };
+        let coefficients = [
+            vec![term(0)],
+            vec![term(1)],
+            vec![term(2)],
+            vec![term(3)],
+            vec![],
+            vec![term(2), term(3)],
+        ];
+        let b = BuildUp::new(tables, ForceAxes::Body, coefficients);
+        let plan = b.plan.as_ref().unwrap();
+        for al in [-9.0, -5.0, 0.5, 7.0, 15.0, 30.0] {
+            let a = air(al, 0.0);
+            let got = plan.eval(&b.tables, &a, &[]).unwrap();
+            assert_eq!(got, b.coefficients_by_term(&a, &[]).unwrap(), "{al}");
+            assert!(got.iter().filter(|c| **c != 0.0).count() >= 4, "{got:?}");
+        }
+    }
+
+    /// A table that refuses to extrapolate fails the same way through the plan, and only
+    /// when a term needs it; a three-input table is evaluated term by term.
+    #[test]
+    fn the_plan_fails_where_the_terms_do_and_falls_back_for_three_inputs() {
+        let alpha: Vec<f64> = (0..5).map(|i| 5.0 * i as f64).collect();
+        let tables = vec![
+            table(
+                "lift",
+                vec![alpha.clone()],
+                Edge::Linear,
+                vec![Var::AlphaDeg],
+            ),
+            table(
+                "damp",
+                vec![alpha.clone()],
+                Edge::Error,
+                vec![Var::AlphaDeg],
+            ),
+        ];
+        let term = |t: usize, factors: Vec<Var>| Term {
+            gain: 1.0,
+            factors,
+            tables: vec![t],
+        };
+        let coefficients = [
+            vec![],
+            vec![],
+            vec![term(0, vec![])],
+            vec![],
+            vec![term(1, vec![Var::Qhat])],
+            vec![],
+        ];
+        let b = BuildUp::new(tables, ForceAxes::Stability, coefficients);
+        let plan = b.plan.as_ref().unwrap();
+        let mut a = air(25.0, 0.0);
+        assert_eq!(plan.eval(&b.tables, &a, &[]), None);
+        assert_eq!(
+            b.coefficients(&a, &[]),
+            Err(TableError::OutOfRange {
+                table: "damp".to_string(),
+                input: 0,
+                value: 25.0f64.to_radians().to_degrees(),
+                lo: 0.0,
+                hi: 20.0
+            })
+        );
+        // With q = 0 the damping table is not needed: the plan gives way, the terms succeed.
+        a.q = 0.0;
+        assert_eq!(plan.eval(&b.tables, &a, &[]), None);
+        let c = b.coefficients(&a, &[]).unwrap();
+        assert_eq!(c.cm, 0.0);
+        assert_eq!(
+            Ok(c),
+            b.coefficients_by_term(&a, &[])
+                .map(|c| b.in_body_axes(c, &a))
+        );
+        // Inside the data the plan and the terms agree.
+        (a.q, a.alpha_rad) = (0.05, 12.0f64.to_radians());
+        let got = plan.eval(&b.tables, &a, &[]).unwrap();
+        assert_eq!(got, b.coefficients_by_term(&a, &[]).unwrap());
+        assert!(got[2] != 0.0 && got[4] != 0.0);
+        a.alpha_rad = f64::NAN;
+        assert_eq!(plan.eval(&b.tables, &a, &[]), None);
+        assert!(matches!(
+            b.coefficients(&a, &[]),
+            Err(TableError::InputNotFinite { .. })
+        ));
+
+        let three = vec![table(
+            "cube",
+            vec![alpha.clone(), vec![-10.0, 10.0], vec![0.0, 1.0]],
+            Edge::Linear,
+            vec![Var::AlphaDeg, Var::BetaDeg, Var::Mach],
+        )];
+        let coefficients = [
+            vec![term(0, vec![])],
+            vec![],
+            vec![],
+            vec![],
+            vec![],
+            vec![],
+        ];
+        let b = BuildUp::new(three, ForceAxes::Body, coefficients);
+        assert!(b.plan.is_none());
+        let a = air(7.0, 3.0);
+        let direct = b.tables[0].eval(&a, &[]).unwrap();
+        assert_eq!(b.coefficients(&a, &[]).unwrap().cx, direct);
     }
 
     /// Shared inputs change nothing: each coefficient equals the sum of its terms with
