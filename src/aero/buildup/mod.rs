@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::{AirData, BodyCoefficients};
-use crate::tables::{Cell, MAX_INPUTS, Table, TableError};
+use crate::tables::{Cell, MAX_INPUTS, Table, TableError, bilinear};
 
 mod plan;
 
@@ -167,17 +167,30 @@ impl BoundTable {
         controls: &[f64],
     ) -> Result<(f64, f64), TableError> {
         let (s, o) = (&self.table, &other.table);
-        let same_grid = self.inputs == other.inputs
-            && s.breakpoints == o.breakpoints
+        let same_grid = self.inputs.len() == 2
+            && s.dimension() == 2
             && s.edge == o.edge
-            && self.inputs.len() == 2
-            && s.dimension() == 2;
-        if !same_grid {
-            return Ok((self.eval(a, controls)?, other.eval(a, controls)?));
-        }
-        let c0 = s.locate(0, self.inputs[0].value(a, controls))?;
-        let c1 = s.locate(1, self.inputs[1].value(a, controls))?;
-        Ok((s.interpolate(&[c0, c1]), o.interpolate(&[c0, c1])))
+            && self.inputs == other.inputs
+            && s.breakpoints == o.breakpoints;
+        let located = same_grid
+            .then(|| {
+                let c0 = s.try_locate(0, self.inputs[0].value(a, controls))?;
+                Some((c0, s.try_locate(1, self.inputs[1].value(a, controls))?))
+            })
+            .flatten();
+        Ok(match located {
+            // Not located (the reason comes from evaluating the tables one by one).
+            None => (self.eval(a, controls)?, other.eval(a, controls)?),
+            Some(((i0, t0, false), (i1, t1, false))) => {
+                let n1 = s.breakpoints[1].len();
+                let (c0, c1) = ((i0, t0), (i1, t1));
+                (
+                    bilinear(&s.values, n1, c0, c1),
+                    bilinear(&o.values, n1, c0, c1),
+                )
+            }
+            Some((c0, c1)) => (s.interpolate(&[c0, c1]), o.interpolate(&[c0, c1])),
+        })
     }
 }
 
@@ -487,6 +500,17 @@ mod tests {
         let each = (two.eval(&a, &[]).unwrap(), other.eval(&a, &[]).unwrap());
         assert_eq!(two.eval_pair(&other, &a, &[]).unwrap(), each);
         assert!(each.0 != each.1);
+        // A single breakpoint in an input.
+        let grid = vec![vec![0.3], vec![-5.0, 5.0, 20.0]];
+        let inputs = vec![Var::Mach, Var::AlphaDeg];
+        let mut one = table("1", grid.clone(), Edge::Linear, inputs.clone());
+        one.table.values = vec![1.0, 2.0, 4.0];
+        let mut other = table("2", grid, Edge::Linear, inputs);
+        other.table.values = vec![-1.0, 0.5, 3.0];
+        let each = (one.eval(&a, &[]).unwrap(), other.eval(&a, &[]).unwrap());
+        assert_eq!(one.eval_pair(&other, &a, &[]).unwrap(), each);
+        // α = 15° is 2/3 of the way from 5° to 20°.
+        assert!((each.0 - 10.0 / 3.0).abs() < 1e-15 && (each.1 - 13.0 / 6.0).abs() < 1e-15);
     }
 
     /// Tables with a single breakpoint in an input (constant in it) go through the general
