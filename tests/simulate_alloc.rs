@@ -144,7 +144,12 @@ fn closed_loop_steps_do_not_allocate() {
     let loads = b
         .derivative_and_loads(0.0, &x0, &t.controls, &mut dx)
         .unwrap();
-    nl.set_reference(&b.kinematics(0.0, &x0).unwrap(), &loads, b.mass().mass_kg);
+    nl.set_reference(
+        &b.kinematics(0.0, &x0).unwrap(),
+        &loads,
+        0.0,
+        b.mass().mass_kg,
+    );
     x0.extend(nl.initial_states(&t.controls));
     let sys = ClosedLoopSystem::new(body(1.0), Some(&nl), &t.controls);
     for integrator in [

@@ -61,6 +61,10 @@ pub struct SimulateArgs {
     pub trim: super::TrimOption,
     #[command(flatten)]
     pub law: super::LawArgs,
+    /// Pilot station ahead of the c.g., for a law that feeds back nz_pilot, e.g. 15ft (a
+    /// bare number in the run's length unit).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::quantity)]
+    pub pilot_x: Option<phugoid::units::Quantity>,
     /// Control input added to the trim controls: CONTROL=SHAPE(AMPLITUDE, at=T, width=W),
     /// SHAPE step, pulse, doublet, 3211 (3-2-1-1 multistep, unit width W) or ramp (with
     /// duration=D instead of width); `at` defaults to 0 s; a bare angle is in degrees.
@@ -457,6 +461,11 @@ fn nonlinear_law(
 ) -> Result<Option<simulate::NonlinearLaw>, Failure> {
     let sequence = super::law_sequence(&args.law, &args.file)?;
     if sequence.is_empty() {
+        if args.pilot_x.is_some() {
+            return Err(Failure::input(
+                "--pilot-x: no control law given (it places the nz_pilot of --feedback or --law)",
+            ));
+        }
         return Ok(None);
     }
     let linear = phugoid::trim::linearize::trim_models(
@@ -466,11 +475,18 @@ fn nonlinear_law(
         units,
     )
     .map_err(Failure::analysis)?;
+    let pilot_x_m = args
+        .pilot_x
+        .map(|q| {
+            q.to_si(Dimension::Length, units)
+                .map_err(|e| Failure::input(format!("--pilot-x: {e}")))
+        })
+        .transpose()?;
     let mut ctx = phugoid::transfer::output_context(
         ac,
         units,
         Some(units.value_from_si(trim.airspeed_m_s, Dimension::Speed)),
-        None,
+        pilot_x_m.map(|x| units.value_from_si(x, Dimension::Length)),
     )
     .at_trim(trim);
     // These linear loops only check the law's names; the nonlinear law measures n_z, γ and
@@ -490,7 +506,8 @@ fn nonlinear_law(
         laws.push(law);
     }
     let names: Vec<String> = model.controls.iter().map(|c| c.name.clone()).collect();
-    let law = simulate::NonlinearLaw::new(&laws, &names, units).map_err(Failure::of)?;
+    let law =
+        simulate::NonlinearLaw::with_pilot(&laws, &names, units, pilot_x_m).map_err(Failure::of)?;
     // The actuators start at the trim deflection: it must lie within their stops.
     for a in law.actuators() {
         let u = trim.controls[a.input];

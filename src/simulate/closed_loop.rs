@@ -5,7 +5,7 @@
 //! is allocated per evaluation: the work vectors live on the stack.
 
 use super::integrate::{ModelStop, OdeSystem};
-use super::law::{LawActuator, MAX_PATHS, Measured, NonlinearLaw};
+use super::law::{LawActuator, MAX_PATHS, NonlinearLaw};
 use super::rigid_body::{MAX_CONTROLS, RigidBodySystem};
 use super::vehicle::Vehicle;
 use crate::control::saturation::LimitKind;
@@ -65,30 +65,32 @@ impl<'a, V: Vehicle + ?Sized> ClosedLoopSystem<'a, V> {
         let mut y = [0.0; MAX_PATHS];
         self.evaluate_controls(t, x, cmd, u, &mut y, None)?;
         if let Some(law) = self.law.filter(|l| l.measures_nz()) {
-            let nz = self.load_factor(law, t, x, u)?;
+            let nz = self.load_factors(law, t, x, u)?;
             self.evaluate_controls(t, x, cmd, u, &mut y, Some(nz))?;
         }
         Ok(())
     }
 
-    /// The normal load factor `law` measures at `(t, x)` with the deflections `u`.
-    fn load_factor(
+    /// The normal load factors (c.g., pilot) `law` measures at `(t, x)` with the
+    /// deflections `u`.
+    fn load_factors(
         &self,
         law: &NonlinearLaw,
         t: f64,
         x: &[f64],
         u: &[f64],
-    ) -> Result<f64, ModelStop> {
+    ) -> Result<(f64, f64), ModelStop> {
         let nb = self.n_body();
         let (mut stack, mut heap) = ([0.0; 32], Vec::new());
         let dx = super::rigid_body::scratch_slice(&mut stack, &mut heap, nb);
         let loads = self.body.derivative_and_loads(t, &x[..nb], u, dx)?;
-        Ok(law.load_factor(&loads, self.body.mass().mass_kg))
+        let qdot = dx[super::rigid_body::OMEGA + 1];
+        Ok(law.load_factors(&loads, qdot, self.body.mass().mass_kg))
     }
 
-    /// The commands and deflections at `(t, x)`, with the load factor `nz` if known: an
-    /// `nz` path adds nothing without it (its surfaces have actuators, so the deflections
-    /// `u` do not depend on it; only the commands do).
+    /// The commands and deflections at `(t, x)`, with the load factors `nz` (c.g., pilot)
+    /// if known: a load-factor path adds nothing without them (its surfaces have actuators,
+    /// so the deflections `u` do not depend on it; only the commands do).
     fn evaluate_controls(
         &self,
         t: f64,
@@ -96,7 +98,7 @@ impl<'a, V: Vehicle + ?Sized> ClosedLoopSystem<'a, V> {
         cmd: &mut [f64],
         u: &mut [f64],
         y: &mut [f64; MAX_PATHS],
-        nz: Option<f64>,
+        nz: Option<(f64, f64)>,
     ) -> Result<(), ModelStop> {
         self.body.controls_at(t, cmd);
         let Some(law) = self.law else {
@@ -112,11 +114,11 @@ impl<'a, V: Vehicle + ?Sized> ClosedLoopSystem<'a, V> {
         if !law.paths.is_empty() {
             let k = self.body.kinematics(t, &x[..nb])?;
             for (j, p) in law.paths.iter().enumerate() {
-                if p.measured == Measured::Nz && nz.is_none() {
+                if p.measured.is_load_factor() && nz.is_none() {
                     y[j] = 0.0;
                     continue;
                 }
-                let mut v = p.scale * p.measured.si(&k, nz.unwrap_or(0.0)) - p.reference;
+                let mut v = p.scale * p.measured.si(&k, nz.unwrap_or((0.0, 0.0))) - p.reference;
                 if p.measured.wraps() {
                     v = (v + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
                         - std::f64::consts::PI;
@@ -178,7 +180,8 @@ impl<V: Vehicle + ?Sized> OdeSystem for ClosedLoopSystem<'_, V> {
         let (body, rest) = dx.split_at_mut(nb);
         let loads = self.body.derivative_and_loads(t, &x[..nb], u, body)?;
         if law.measures_nz() {
-            let nz = law.load_factor(&loads, self.body.mass().mass_kg);
+            let qdot = body[super::rigid_body::OMEGA + 1];
+            let nz = law.load_factors(&loads, qdot, self.body.mass().mass_kg);
             self.evaluate_controls(t, x, cmd, u, &mut y, Some(nz))?;
         }
         for (k, a) in law.actuators().iter().enumerate() {

@@ -11,9 +11,11 @@
 //!   `nz`, the normal load factor −F_z/(m g₀) of the aerodynamic and propulsive force in
 //!   the stability axes of the reference (the body axes turned by the trim's α: the
 //!   specific force normal to the trim flight path at the c.g., in g, of which the linear
-//!   models' `nz`, (V q − ẇ)/g − sin γ θ, is the linearization). The load factor depends on
-//!   the deflections, so an `nz` path must reach the surfaces through actuators: a static
-//!   one would be an algebraic loop.
+//!   models' `nz`, (V q − ẇ)/g − sin γ θ, is the linearization), and `nz_pilot`, the same
+//!   at a pilot station x_p ahead of the c.g., n_z + x_p q̇/g₀ with q̇ the body pitch
+//!   acceleration (the linear models' `nz_pilot`, Δn_z + x_p q̇/g). The load factors depend
+//!   on the deflections, so an `nz` or `nz_pilot` path must reach the surfaces through
+//!   actuators: a static one would be an algebraic loop.
 //! * Commands are totals: u_cmd = u_trim + H (Δr + Σ k F(s) y), with Δr the pilot's input
 //!   (the schedule's increment on the trim controls) and H = (I − G)⁻¹ the interconnects.
 //! * An actuator's state is the actual (total) deflection: ẋ_a = (u_cmd − x_a)/τ, the rate
@@ -70,11 +72,13 @@ pub enum Measured {
     Hdot,
     /// Normal load factor at the c.g. in the reference's stability axes, −F_z/(m g₀) (g).
     Nz,
+    /// The same at the pilot station x_p ahead of the c.g.: n_z + x_p q̇/g₀ (g).
+    NzPilot,
 }
 
 /// The names [`Measured::from_name`] knows, for messages.
 pub const MEASURED_NAMES: &str =
-    "u, v, w, p, q, r, phi, theta, psi, h, alpha, beta, gamma, hdot, nz";
+    "u, v, w, p, q, r, phi, theta, psi, h, alpha, beta, gamma, hdot, nz, nz_pilot";
 
 impl Measured {
     /// The signal named as in the linear models (`q`, `alpha`, `gamma`, …).
@@ -95,13 +99,14 @@ impl Measured {
             "gamma" => Measured::Gamma,
             "hdot" => Measured::Hdot,
             "nz" => Measured::Nz,
+            "nz_pilot" => Measured::NzPilot,
             _ => return None,
         })
     }
 
-    /// The value at `k` in SI (m, m/s, rad, rad/s; g for the load factor, which is `nz`:
-    /// it needs the loads, not only the kinematics).
-    pub fn si(self, k: &Kinematics, nz: f64) -> f64 {
+    /// The value at `k` in SI (m, m/s, rad, rad/s; g for the load factors, which are `nz`:
+    /// (n_z, n_z at the pilot), since they need the loads, not only the kinematics).
+    pub fn si(self, k: &Kinematics, nz: (f64, f64)) -> f64 {
         let vb = k.air.velocity_air_body_m_s;
         let w = k.air.rates_rad_s;
         let v = k.velocity_ned_m_s;
@@ -127,7 +132,8 @@ impl Measured {
                 }
             }
             Measured::Hdot => -v.z,
-            Measured::Nz => nz,
+            Measured::Nz => nz.0,
+            Measured::NzPilot => nz.1,
         }
     }
 
@@ -141,6 +147,11 @@ impl Measured {
             (true, UnitSystem::Imperial) => 1.0 / FOOT,
             _ => 1.0,
         }
+    }
+
+    /// Whether the value is a load factor (`nz`, `nz_pilot`), which needs the loads.
+    pub fn is_load_factor(self) -> bool {
+        matches!(self, Measured::Nz | Measured::NzPilot)
     }
 
     /// Whether the value is an angle that wraps (heading, bank).
@@ -193,6 +204,8 @@ pub struct NonlinearLaw {
     n_filter: usize,
     /// The reference's angle of attack, which turns body axes into its stability axes.
     alpha_ref_rad: f64,
+    /// The pilot station ahead of the c.g. (m), for `nz_pilot`.
+    pilot_x_m: Option<f64>,
 }
 
 fn invalid(message: String) -> ControlError {
@@ -204,8 +217,19 @@ impl NonlinearLaw {
     /// loops before it, so they are one law; an actuator or interconnect of a later law on
     /// an input an earlier law feeds would sit outside those loops, and is refused), for a vehicle with the `controls` named; the
     /// measured signals in the units of linear models in `units`. Reference values are
-    /// zero until [`Self::set_reference`].
+    /// zero until [`Self::set_reference`]. No pilot station: see [`Self::with_pilot`].
     pub fn new(laws: &[Law], controls: &[String], units: UnitSystem) -> Result<Self, ControlError> {
+        Self::with_pilot(laws, controls, units, None)
+    }
+
+    /// [`Self::new`] with the pilot station `pilot_x_m` ahead of the c.g. (m), which an
+    /// `nz_pilot` path needs.
+    pub fn with_pilot(
+        laws: &[Law],
+        controls: &[String],
+        units: UnitSystem,
+        pilot_x_m: Option<f64>,
+    ) -> Result<Self, ControlError> {
         let m = controls.len();
         if m > MAX_CONTROLS {
             return Err(invalid(format!("at most {MAX_CONTROLS} controls")));
@@ -265,6 +289,14 @@ impl NonlinearLaw {
                             f.output
                         ),
                     })?;
+                if measured == Measured::NzPilot && !pilot_x_m.is_some_and(f64::is_finite) {
+                    return Err(ControlError::UnknownOutput {
+                        name: f.output.clone(),
+                        reason: "no pilot station given (the pilot's x position ahead of the \
+                                 c.g., --pilot-x)"
+                            .to_string(),
+                    });
+                }
                 if !f.gain.is_finite() {
                     return Err(invalid(format!(
                         "gain {} from `{}` to `{}` is not finite",
@@ -321,14 +353,19 @@ impl NonlinearLaw {
         }
         // An `nz` path reaching an input that has no actuator (itself or through the
         // interconnects) is an algebraic loop: the load factor depends on that deflection.
-        for p in paths.iter().filter(|p| p.measured == Measured::Nz) {
+        for p in paths.iter().filter(|p| p.measured.is_load_factor()) {
             if let Some(i) =
                 (0..m).find(|&i| actuated[i].is_none() && h[(i, p.input)].abs() > 1e-12)
             {
+                let name = if p.measured == Measured::Nz {
+                    "nz"
+                } else {
+                    "nz_pilot"
+                };
                 return Err(invalid(format!(
-                    "`nz` fed back to `{}` reaches `{}`, which has no actuator: the load factor \
-                     depends on that deflection, an algebraic loop the simulation does not \
-                     solve; give `{}` an actuator (e.g. --actuator {}=0.05s)",
+                    "`{name}` fed back to `{}` reaches `{}`, which has no actuator: the load \
+                     factor depends on that deflection, an algebraic loop the simulation does \
+                     not solve; give `{}` an actuator (e.g. --actuator {}=0.05s)",
                     controls[p.input], controls[i], controls[i], controls[i]
                 )));
             }
@@ -340,14 +377,16 @@ impl NonlinearLaw {
             gear: (0..m * m).map(|k| h[(k / m, k % m)]).collect(),
             n_filter,
             alpha_ref_rad: 0.0,
+            pilot_x_m,
         })
     }
 
-    /// Measure every path's reference value at `k` with the vehicle's `loads` there (the
-    /// trim) on a vehicle of `mass_kg`: y is then y(x) − y(trim).
-    pub fn set_reference(&mut self, k: &Kinematics, loads: &Loads, mass_kg: f64) {
+    /// Measure every path's reference value at `k` with the vehicle's `loads` and body
+    /// pitch acceleration `qdot_rad_s2` there (the trim) on a vehicle of `mass_kg`: y is
+    /// then y(x) − y(trim).
+    pub fn set_reference(&mut self, k: &Kinematics, loads: &Loads, qdot_rad_s2: f64, mass_kg: f64) {
         self.alpha_ref_rad = k.air.alpha_rad;
-        let nz = self.load_factor(loads, mass_kg);
+        let nz = self.load_factors(loads, qdot_rad_s2, mass_kg);
         for p in &mut self.paths {
             p.reference = p.scale * p.measured.si(k, nz);
         }
@@ -361,9 +400,18 @@ impl NonlinearLaw {
         -(f.z * c - f.x * s) / (mass_kg * crate::units::G0)
     }
 
-    /// Whether a path measures the load factor (which needs the loads at the deflections).
+    /// (n_z, n_z at the pilot station) of `loads` and the body pitch acceleration
+    /// `qdot_rad_s2` on a vehicle of `mass_kg`: [`Self::load_factor`] and that plus
+    /// x_p q̇/g₀ (zero without a pilot station).
+    pub fn load_factors(&self, loads: &Loads, qdot_rad_s2: f64, mass_kg: f64) -> (f64, f64) {
+        let nz = self.load_factor(loads, mass_kg);
+        let xp = self.pilot_x_m.unwrap_or(0.0);
+        (nz, nz + xp * qdot_rad_s2 / crate::units::G0)
+    }
+
+    /// Whether a path measures a load factor (which needs the loads at the deflections).
     pub fn measures_nz(&self) -> bool {
-        self.paths.iter().any(|p| p.measured == Measured::Nz)
+        self.paths.iter().any(|p| p.measured.is_load_factor())
     }
 
     /// Number of law states (actuators, then filter states).
@@ -462,6 +510,37 @@ mod tests {
         };
         let e = NonlinearLaw::new(&[law], &names(), UnitSystem::Si).unwrap_err();
         assert!(e.to_string().contains("`rudder`"), "{e}");
+    }
+
+    #[test]
+    fn pilot_load_factor_needs_a_station_and_an_actuator() {
+        let law = |actuators| Law {
+            feedback: vec![path("elevator", "nz_pilot")],
+            actuators,
+            ..Default::default()
+        };
+        let e = NonlinearLaw::new(&[law(vec![actuator("elevator")])], &names(), UnitSystem::Si)
+            .unwrap_err();
+        assert!(e.to_string().contains("pilot station"), "{e}");
+        let e = NonlinearLaw::with_pilot(&[law(vec![])], &names(), UnitSystem::Si, Some(4.0))
+            .unwrap_err();
+        assert!(e.to_string().contains("`nz_pilot` fed back"), "{e}");
+        let nl = NonlinearLaw::with_pilot(
+            &[law(vec![actuator("elevator")])],
+            &names(),
+            UnitSystem::Si,
+            Some(4.0),
+        )
+        .unwrap();
+        assert!(nl.measures_nz());
+        // n_z + x_p q̇/g₀: 2 rad/s² at 4 m adds 8/g₀.
+        let loads = Loads {
+            force_body_n: crate::kinematics::Vec3::new(0.0, 0.0, -2.0 * crate::units::G0),
+            ..Default::default()
+        };
+        let (nz, nzp) = nl.load_factors(&loads, 2.0, 1.0);
+        assert_eq!(nz, 2.0);
+        assert!((nzp - (2.0 + 8.0 / crate::units::G0)).abs() < 1e-15);
     }
 
     #[test]

@@ -216,16 +216,18 @@ pub fn simulate_closed_loop<V: Vehicle + ?Sized>(
             let k = first
                 .kinematics(0.0, &x_ref)
                 .map_err(|e| SetupError::Reference(e.message))?;
-            // The loads only for a load-factor path (the trim's own n_z).
-            let loads = if l.measures_nz() {
+            // The loads only for a load-factor path (the trim's own n_z, and q̇ for n_z at
+            // the pilot).
+            let (loads, qdot) = if l.measures_nz() {
                 let mut dx = vec![0.0; x_ref.len()];
-                first
+                let loads = first
                     .derivative_and_loads(0.0, &x_ref, &schedule.base, &mut dx)
-                    .map_err(|e| SetupError::Reference(e.message))?
+                    .map_err(|e| SetupError::Reference(e.message))?;
+                (loads, dx[rigid_body::OMEGA + 1])
             } else {
-                Loads::default()
+                (Loads::default(), 0.0)
             };
-            l.set_reference(&k, &loads, first.mass().mass_kg);
+            l.set_reference(&k, &loads, qdot, first.mass().mass_kg);
             x0.extend(l.initial_states(&schedule.base));
             Some(l)
         }

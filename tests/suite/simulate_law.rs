@@ -94,8 +94,10 @@ fn fly(
         shape,
     });
     let names: Vec<String> = m.controls.iter().map(|c| c.name.clone()).collect();
-    let nl =
-        law.map(|l| NonlinearLaw::new(std::slice::from_ref(l), &names, UnitSystem::Si).unwrap());
+    let nl = law.map(|l| {
+        let pilot = Some(PILOT_X_M);
+        NonlinearLaw::with_pilot(std::slice::from_ref(l), &names, UnitSystem::Si, pilot).unwrap()
+    });
     let run = nl.as_ref().map(|law| LawRun {
         law,
         reference: &ic,
@@ -105,12 +107,16 @@ fn fly(
     r
 }
 
+/// The pilot station of the `nz_pilot` laws, ahead of the c.g. (m), in both the linear and
+/// the nonlinear loops.
+const PILOT_X_M: f64 = 5.0;
+
 fn ctx(t: &Trim) -> OutputContext {
     OutputContext {
         airspeed: Some(t.airspeed_m_s),
         g: 9.80665,
         gamma_ref_rad: 0.0,
-        pilot_x: None,
+        pilot_x: Some(PILOT_X_M),
         speed_unit: "m/s".into(),
         alpha_ref_rad: 0.0,
         curved_reference: None,
@@ -728,10 +734,15 @@ fn cli_plots_the_run() {
 /// elevator += k n_z through an actuator 1/(τ s + 1): the normal-acceleration loop of the
 /// g-command family, measured as the accelerometer's specific force at the c.g.
 fn load_factor_law(k: f64, tau: f64) -> Law {
+    load_factor_law_at("nz", k, tau)
+}
+
+/// [`load_factor_law`] measuring `output` (`nz` or `nz_pilot`).
+fn load_factor_law_at(output: &str, k: f64, tau: f64) -> Law {
     Law {
         feedback: vec![Feedback {
             input: "elevator".into(),
-            output: "nz".into(),
+            output: output.into(),
             gain: k,
             filter: None,
         }],
@@ -755,6 +766,62 @@ fn load_factor_feedback_matches_the_linear_closed_loop_to_second_order() {
     second_order(&m, &t, &law, 0.5f64.to_radians(), 10.0);
     let (m, t) = f16();
     second_order(&m, &t, &law, 0.5f64.to_radians(), 6.0);
+}
+
+#[test]
+fn pilot_load_factor_feedback_matches_the_linear_closed_loop_to_second_order() {
+    // n_z at a station 5 m ahead of the c.g., n_z + x_p q̇/g₀, fed back as the c.g. loop
+    // above: the linear models' nz_pilot = Δn_z + x_p q̇/g is its linearization. The
+    // pitch-acceleration term moves the short period away from the c.g. loop's, so a
+    // simulator that dropped it (or took q̇ with the wrong sign) would part at first order.
+    let at_pilot = load_factor_law_at("nz_pilot", 0.05, 0.05);
+    let at_cg = load_factor_law(0.05, 0.05);
+    let (m, t) = a4();
+    let (sp, sp_cg) = (
+        short_period(&linear_loop(&m, &t, &at_pilot)),
+        short_period(&linear_loop(&m, &t, &at_cg)),
+    );
+    println!("A-4 short period: {sp:.4} at the pilot, {sp_cg:.4} at the c.g.");
+    assert!((sp - sp_cg).norm() > 0.1, "{sp} vs {sp_cg}");
+    second_order(&m, &t, &at_pilot, 0.5f64.to_radians(), 10.0);
+    let (m, t) = f16();
+    second_order(&m, &t, &at_pilot, 0.5f64.to_radians(), 6.0);
+}
+
+#[test]
+fn cli_flies_nz_pilot_at_a_pilot_station_and_refuses_a_station_without_a_law() {
+    let a4 = repo_path("aircraft/a4-skyhawk.toml");
+    let a4 = a4.to_str().unwrap();
+    let law = [
+        "simulate",
+        a4,
+        "--feedback",
+        "elevator = 0.05*nz_pilot",
+        "--actuator",
+        "elevator=0.05s",
+        "--input",
+        "elevator=doublet(0.5deg, at=0.2s, width=0.3s)",
+        "--duration",
+        "1s",
+        "--no-ground",
+        "--format",
+        "csv",
+    ];
+    let mut with_station = law.to_vec();
+    with_station.extend(["--pilot-x", "15ft"]);
+    let (code, out, err) = run(&with_station);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.lines().count() > 10, "{out}");
+    // Without the station, named; a station without a law is not ignored.
+    let (code, _, err) = run(&law);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("`nz_pilot`") && err.contains("pilot station"),
+        "{err}"
+    );
+    let (code, _, err) = run(&["simulate", a4, "--pilot-x", "15ft", "--duration", "1s"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--pilot-x"), "{err}");
 }
 
 #[test]
