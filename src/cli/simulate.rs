@@ -287,11 +287,12 @@ fn refuse_aircraft_flags(args: &SimulateArgs, trim: bool, why: &str) -> Result<(
     if trim
         || !args.input.is_empty()
         || args.input_file.is_some()
+        || args.pilot_x.is_some()
         || !(law.law.is_empty() && law.feedback.is_empty() && law.actuator.is_empty())
     {
         return Err(Failure::input(format!(
-            "--trim, --input, --input-file, --law, --feedback and --actuator apply to aircraft \
-             (a nonlinear or derivative model); {why}"
+            "--trim, --input, --input-file, --law, --feedback, --actuator and --pilot-x apply \
+             to aircraft (a nonlinear or derivative model); {why}"
         )));
     }
     Ok(())

@@ -822,6 +822,11 @@ fn cli_flies_nz_pilot_at_a_pilot_station_and_refuses_a_station_without_a_law() {
     let (code, _, err) = run(&["simulate", a4, "--pilot-x", "15ft", "--duration", "1s"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--pilot-x"), "{err}");
+    let sphere = repo_path("aircraft/nesc/sphere.toml");
+    let args = ["simulate", sphere.to_str().unwrap(), "--pilot-x", "1m"];
+    let (code, _, err) = run(&args);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--pilot-x apply to aircraft"), "{err}");
 }
 
 #[test]
