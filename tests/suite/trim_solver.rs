@@ -330,3 +330,29 @@ fn a_push_over_starts_from_the_negative_angle_of_attack() {
         res.value
     );
 }
+
+/// A trim started from its own solution is converged before the first Newton step (0
+/// iterations), and one started elsewhere takes at least one: convergence is tested at the
+/// top of every iteration, not only once the damping stalls.
+#[test]
+fn a_trim_started_at_its_solution_takes_no_iteration() {
+    let model = f16();
+    let spec = TrimSpec::level(502.0 * FOOT, 10_000.0 * FOOT);
+    // The sweep starts each condition from the previous solution (continuation).
+    let next = TrimSpec::level(510.0 * FOOT, 10_000.0 * FOOT);
+    let out = trim::sweep(&model, &[spec.clone(), spec, next]);
+    let [t, again, moved] = [0, 1, 2].map(|i| out[i].as_ref().unwrap());
+    assert!(t.iterations >= 1, "{}", t.iterations);
+    assert_eq!(again.iterations, 0);
+    // The same trim, to the last bits of the round trip through the free variables.
+    assert!(
+        (again.alpha_rad - t.alpha_rad).abs() < 1e-15,
+        "{}",
+        again.alpha_rad
+    );
+    for (a, b) in again.controls.iter().zip(&t.controls) {
+        assert!((a - b).abs() < 1e-14 * (1.0 + b.abs()), "{a} vs {b}");
+    }
+    // A neighbouring condition from it: a few Newton steps.
+    assert!((1..=10).contains(&moved.iterations), "{}", moved.iterations);
+}
