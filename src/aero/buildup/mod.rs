@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::{AirData, BodyCoefficients};
-use crate::tables::{Cell, MAX_INPUTS, Table, TableError, bilinear};
+use crate::tables::{Cell, MAX_INPUTS, Table, TableError};
 
 mod plan;
 
@@ -154,9 +154,7 @@ impl BoundTable {
         }
         self.table.eval(&x[..d])
     }
-}
 
-impl BoundTable {
     /// This table and `other` at this condition, their inputs located once when the two
     /// share their variables, breakpoints and edge policy (the engine's thrust tables): the
     /// same values as two calls of [`BoundTable::eval`].
@@ -181,14 +179,6 @@ impl BoundTable {
         Ok(match located {
             // Not located (the reason comes from evaluating the tables one by one).
             None => (self.eval(a, controls)?, other.eval(a, controls)?),
-            Some(((i0, t0, false), (i1, t1, false))) => {
-                let n1 = s.breakpoints[1].len();
-                let (c0, c1) = ((i0, t0), (i1, t1));
-                (
-                    bilinear(&s.values, n1, c0, c1),
-                    bilinear(&o.values, n1, c0, c1),
-                )
-            }
             Some((c0, c1)) => (s.interpolate(&[c0, c1]), o.interpolate(&[c0, c1])),
         })
     }
